@@ -1,0 +1,17 @@
+add_library(mrta_allocation
+  # winner determination and the coordinator
+  src/coordinator.cpp
+  src/cbc_solver.cpp
+  src/exact_solver.cpp
+  src/solver_factory.cpp
+  # bidders
+  src/bidder_factory.cpp
+  src/nearest_bidder.cpp
+  src/candidate_tree.cpp
+  src/refinement.cpp
+  src/segment_cache.cpp
+  src/selective_bidder.cpp
+)
+target_include_directories(mrta_allocation PUBLIC include PRIVATE src)
+target_link_libraries(mrta_allocation PUBLIC mrta_core PRIVATE PkgConfig::CBC)
+mrta_module_options(mrta_allocation)

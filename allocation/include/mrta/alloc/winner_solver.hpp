@@ -1,0 +1,58 @@
+#pragma once
+// Winner determination: the set-packing integer program of the paper (eq. 1 with R_tot):
+//   max sum_j value_j x_j  s.t. each task in at most one chosen column,
+//                                each agent in at most one chosen column, x binary.
+#include "mrta/core/bid.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace mrta::alloc {
+
+/// One column of the program: a bid of an agent on a set of tasks, with its utility.
+struct WdpColumn {
+  int agent = 0;           ///< dense agent index, 0 .. agents-1
+  std::vector<int> tasks;  ///< dense task indices, 0 .. tasks-1, distinct
+  double value = 0.0;      ///< R_tot - cost; columns with value <= 0 may be ignored
+};
+
+/// A set-packing instance.
+struct WdpProblem {
+  int agents = 0;
+  int tasks = 0;
+  std::vector<WdpColumn> columns;
+};
+
+/// A solver's answer: chosen column indices in increasing order.
+struct SolveResult {
+  SolveStatus status = SolveStatus::Failed;
+  double objective = 0.0;
+  std::vector<int> chosen;
+  std::int64_t nodes = 0;  ///< branch-and-bound nodes explored
+};
+
+/// Limits, as counts so that reruns agree.
+struct SolverDef {
+  std::int64_t node_limit = 1000000;  ///< give up proving optimality past this many nodes
+};
+
+/// Solves set-packing instances. Implementations: "cbc" (CbcModel on Clp), "exact"
+/// (a specialised branch and bound). Deterministic: same problem, same answer.
+class WinnerSolver {
+ public:
+  virtual ~WinnerSolver() = default;
+  /// Solves the instance.
+  virtual SolveResult solve(const WdpProblem& problem) = 0;
+  /// "cbc" or "exact".
+  virtual std::string name() const = 0;
+};
+
+/// A solver by name; throws std::invalid_argument naming the known ones otherwise.
+std::unique_ptr<WinnerSolver> make_solver(const std::string& name, const SolverDef& def = {});
+
+/// Names make_solver accepts.
+std::vector<std::string> solver_names();
+
+}  // namespace mrta::alloc

@@ -1,0 +1,28 @@
+#pragma once
+// Scenario YAML (docs/scenarios.md) into ScenarioDef, validated against its map.
+#include "mrta/core/grid_map.hpp"
+#include "mrta/core/scenario_def.hpp"
+
+#include <string>
+#include <vector>
+
+namespace mrta::io {
+
+/// A validated scenario and its map (not inflated).
+struct Scenario {
+  ScenarioDef def;
+  GridMap map;
+};
+
+/// Loads, overrides and validates a scenario file. `overrides` are "key.path=value" strings
+/// (the command line's --set), the value parsed as YAML ("6", "[1, 2]", "cbc").
+/// Throws mrta::InputError "FILE:LINE:COL: what is wrong" for: YAML syntax, unknown keys
+/// (with a did-you-mean), wrong types, out-of-range values, a missing or bad map, a start or an
+/// explicit task off the map, in an obstacle or unreachable from every agent.
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// The same from text; `source` names it in messages and anchors relative map paths.
+Scenario load_scenario_text(const std::string& text, const std::string& source,
+                            const std::vector<std::string>& overrides = {});
+
+}  // namespace mrta::io

@@ -1,0 +1,52 @@
+#pragma once
+// Agent bodies and static obstacles in a Box2D world. Box2D types stay inside this module.
+#include "mrta/core/grid_map.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace mrta::physics {
+
+/// An axis-aligned rectangle of obstacle cells [x, x + w) x [y, y + h), map units.
+struct Rect {
+  int x = 0, y = 0, w = 0, h = 0;
+};
+
+/// Covers every obstacle cell with few rectangles (greedy row runs merged downwards); every
+/// obstacle cell in exactly one rectangle, no free cell in any.
+std::vector<Rect> merge_obstacles(const GridMap& map);
+
+/// Physics settings.
+struct PhysicsDef {
+  double agent_radius = 0.4;      ///< circle radius, map units
+  bool agent_collisions = false;  ///< agent-agent contacts
+};
+
+/// A Box2D world with one static body of merged obstacle boxes (plus the map border) and one
+/// dynamic circle per agent. One step = 1 time unit; 1 map unit = 1 Box2D metre.
+class PhysicsWorld {
+ public:
+  PhysicsWorld(const GridMap& obstacles, const PhysicsDef& def);
+  ~PhysicsWorld();
+  PhysicsWorld(const PhysicsWorld&) = delete;
+  PhysicsWorld& operator=(const PhysicsWorld&) = delete;
+
+  /// Adds an agent body at a position; returns its index (0, 1, ...).
+  int add_agent(const Vec2& position);
+  /// Sets the velocity for the next step, map units per step.
+  void set_velocity(int agent, const Vec2& velocity);
+  /// Moves a body to a position exactly (used to remove float drift after a free step).
+  void set_position(int agent, const Vec2& position);
+  /// Position of an agent body.
+  Vec2 position(int agent) const;
+  /// Advances the world by one step.
+  void step();
+  /// Number of static obstacle rectangles in the world.
+  std::size_t obstacle_rectangles() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace mrta::physics

@@ -1,0 +1,8 @@
+add_library(mrta_planning
+  src/astar.cpp
+  src/distance_field.cpp
+  src/travel_cost_factory.cpp
+)
+target_include_directories(mrta_planning PUBLIC include PRIVATE src)
+target_link_libraries(mrta_planning PUBLIC mrta_core)
+mrta_module_options(mrta_planning)

@@ -1,0 +1,9 @@
+add_library(mrta_engine
+  src/event_queue.cpp
+  src/task_pool.cpp
+  src/agent.cpp
+  src/simulation.cpp
+)
+target_include_directories(mrta_engine PUBLIC include PRIVATE src)
+target_link_libraries(mrta_engine PUBLIC mrta_core PRIVATE mrta_physics)
+mrta_module_options(mrta_engine)

@@ -1,0 +1,9 @@
+add_library(mrta_render
+  src/image.cpp
+  src/renderer.cpp
+  src/video_writer.cpp
+  src/frame_sinks.cpp
+)
+target_include_directories(mrta_render PUBLIC include PRIVATE src)
+target_link_libraries(mrta_render PUBLIC mrta_core PRIVATE PkgConfig::OSMESA PNG::PNG PkgConfig::FFMPEG)
+mrta_module_options(mrta_render)

@@ -1,0 +1,22 @@
+# One test executable per module; data found through MRTA_TEST_DATA_DIR / MRTA_SOURCE_DIR.
+function(mrta_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${name} PRIVATE
+    MRTA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    MRTA_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    MRTASIM_EXE="$<TARGET_FILE:mrtasim>")
+  mrta_module_options(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(planning)
+add_subdirectory(physics)
+add_subdirectory(io)
+add_subdirectory(sim)
+add_subdirectory(allocation)
+add_subdirectory(render)
+add_subdirectory(app)
+add_subdirectory(maps)

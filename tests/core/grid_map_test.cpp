@@ -1,0 +1,62 @@
+#include "mrta/core/grid_map.hpp"
+
+#include <gtest/gtest.h>
+
+namespace mrta {
+
+// A 3x3 map with a wall down the middle column has two free components.
+TEST(GridMap, WallSplitsIntoTwoComponents) {
+  GridMap m(3, 3);
+  for (int y = 0; y < 3; ++y) m.set_blocked({1, y}, true);
+  std::vector<int> labels;
+  EXPECT_EQ(label_components(m, labels), 2);
+  EXPECT_EQ(m.free_count(), 6u);
+  EXPECT_NE(labels[m.index({0, 0})], labels[m.index({2, 0})]);
+  EXPECT_EQ(labels[m.index({1, 1})], -1);
+}
+
+// Two free cells touching only at a corner are not connected (no corner cutting).
+TEST(GridMap, DiagonalThroughCornerIsNotAConnection) {
+  GridMap m(2, 2);
+  m.set_blocked({1, 0}, true);
+  m.set_blocked({0, 1}, true);
+  std::vector<int> labels;
+  EXPECT_EQ(label_components(m, labels), 2);
+}
+
+// Off-map cells count as blocked.
+TEST(GridMap, OffMapIsBlocked) {
+  GridMap m(4, 2);
+  EXPECT_TRUE(m.blocked({-1, 0}));
+  EXPECT_TRUE(m.blocked({4, 0}));
+  EXPECT_TRUE(m.blocked({0, 2}));
+  EXPECT_TRUE(m.free({3, 1}));
+}
+
+}  // namespace mrta
+
+namespace mrta {
+
+// Radius 0.4: reach 0.9 < 1, so inflation changes nothing.
+TEST(Inflate, SmallRadiusChangesNothing) {
+  GridMap m(5, 5);
+  m.set_blocked({2, 2}, true);
+  const GridMap out = inflate(m, 0.4);
+  EXPECT_EQ(out.cells(), m.cells());
+}
+
+// Radius 1: reach 1.5 blocks the 8 neighbours (distances 1 and 1.414) of an obstacle, not
+// cells at distance 2; on a 7x7 map the border ring is blocked too (off-map is an obstacle).
+TEST(Inflate, RadiusOneBlocksEightNeighbours) {
+  GridMap m(7, 7);
+  m.set_blocked({3, 3}, true);
+  const GridMap out = inflate(m, 1.0);
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) EXPECT_TRUE(out.blocked({3 + dx, 3 + dy}));
+  EXPECT_TRUE(out.free({3, 1}));
+  EXPECT_TRUE(out.free({1, 3}));
+  EXPECT_TRUE(out.blocked({0, 3}));
+  EXPECT_EQ(out.free_count(), 25u - 9u);
+}
+
+}  // namespace mrta

@@ -1,0 +1,1 @@
+mrta_add_test(test_io SOURCES map_loader_test.cpp scenario_loader_test.cpp atomic_file_test.cpp LIBS mrta_io)

@@ -1,0 +1,1 @@
+mrta_add_test(test_planning SOURCES planner_test.cpp travel_cost_contract_test.cpp LIBS mrta_planning mrta_io)

@@ -1,0 +1,1 @@
+mrta_add_test(test_render SOURCES render_test.cpp LIBS mrta_render mrta_io)
