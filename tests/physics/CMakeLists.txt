@@ -1,1 +1,1 @@
-mrta_add_test(test_physics SOURCES physics_test.cpp LIBS mrta_physics mrta_io)
+mrta_add_test(test_physics SOURCES merge_obstacles_test.cpp physics_world_test.cpp LIBS mrta_physics)
