@@ -4,6 +4,9 @@ add_library(mrta_allocation
   src/cbc_solver.cpp
   src/exact_solver.cpp
   src/solver_factory.cpp
+  src/set_packing.cpp
+  src/lagrangian.cpp
+  src/memo_table.cpp
   # bidders
   src/bidder_factory.cpp
   src/nearest_bidder.cpp

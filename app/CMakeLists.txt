@@ -1,5 +1,14 @@
-add_executable(mrtasim
-  main.cpp
+# The command line's commands as a library (tests call them in-process), and the executable.
+add_library(mrta_app STATIC
+  commands.cpp
+  runner.cpp
+  results_writer.cpp
+  wiring.cpp
 )
-target_link_libraries(mrtasim PRIVATE mrta_engine mrta_allocation mrta_planning mrta_physics mrta_io mrta_render CLI11::CLI11 Threads::Threads)
+target_include_directories(mrta_app PUBLIC .)
+target_link_libraries(mrta_app PUBLIC mrta_engine mrta_io PRIVATE mrta_allocation mrta_planning mrta_render Threads::Threads)
+mrta_module_options(mrta_app)
+
+add_executable(mrtasim main.cpp)
+target_link_libraries(mrtasim PRIVATE mrta_app CLI11::CLI11)
 mrta_module_options(mrtasim)

@@ -1,1 +1,91 @@
-int main() { return 0; }
+// mrtasim: the command line. Parses arguments, calls a command, maps errors to exit statuses.
+#include "commands.hpp"
+#include "mrta/core/error.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+namespace {
+
+using namespace mrta::app;
+
+void add_plan(CLI::App& app, PlanArgs& a) {
+  auto* c = app.add_subcommand("plan", "Exact grid path cost between two points of a map");
+  c->add_option("map", a.map, "Map PNG")->required();
+  c->add_option("x0", a.x0, "Start x (px)")->required();
+  c->add_option("y0", a.y0, "Start y (px)")->required();
+  c->add_option("x1", a.x1, "Goal x (px)")->required();
+  c->add_option("y1", a.y1, "Goal y (px)")->required();
+  c->add_option("--radius", a.radius, "Agent radius (px), inflates obstacles")->capture_default_str();
+  c->add_option("--planner", a.planner, "astar | field")->capture_default_str();
+}
+
+void add_run(CLI::App& app, RunArgs& a) {
+  auto* c = app.add_subcommand("run", "Run a scenario and write results tables");
+  c->add_option("scenario", a.scenario, "Scenario YAML")->required();
+  c->add_option("--runs", a.runs, "Number of runs (default: the scenario's)");
+  c->add_option("--seed", a.seed, "Base seed (default: the scenario's)");
+  c->add_option("--out", a.out, "Output folder (default: out/<scenario name>)");
+  c->add_option("--set", a.sets, "Override a key, e.g. auction.depth=6 (repeatable)");
+  c->add_option("--jobs", a.jobs, "Parallel runs (default: all cores)");
+  c->add_flag("--dump-rounds", a.dump_rounds, "Write rounds/run-K/round-T.json for every round");
+  c->add_flag("--quiet", a.quiet, "No progress on stderr");
+  c->add_flag("--no-timing", a.no_timing, "Write 0 in timing columns (byte-identical outputs)");
+  c->add_flag("--no-render", a.no_render, "Skip snapshots and video");
+}
+
+void add_render(CLI::App& app, RenderArgs& a) {
+  auto* c = app.add_subcommand("render", "Snapshots of a single run at given steps");
+  c->add_option("scenario", a.scenario, "Scenario YAML")->required();
+  c->add_option("--at", a.at, "Steps, e.g. 0,100,275,520 (default: render.snapshots)")->delimiter(',');
+  c->add_option("--run", a.run, "Run index (seed derivation)");
+  c->add_option("--out", a.out, "Output folder (default: out/<scenario name>)");
+  c->add_option("--set", a.sets, "Override a key (repeatable)");
+  c->add_flag("--video", a.video, "Also write OUT/<name>.mp4");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"mrtasim: reactive multi-robot task allocation with selective bundle auctions"};
+  app.require_subcommand(1);
+  PlanArgs plan;
+  RunArgs run;
+  RenderArgs render;
+  std::string check_file;
+  std::vector<std::string> check_sets;
+  std::vector<std::string> map_files;
+  std::string maps_out = "out/figures/maps";
+  int maps_scale = 2;
+  add_plan(app, plan);
+  add_run(app, run);
+  add_render(app, render);
+  auto* check = app.add_subcommand("check", "Validate a scenario file and print a summary");
+  check->add_option("scenario", check_file, "Scenario YAML")->required();
+  check->add_option("--set", check_sets, "Override a key (repeatable)");
+  auto* maps = app.add_subcommand("maps", "Write maps as figure images");
+  maps->add_option("maps", map_files, "Map PNGs")->required();
+  maps->add_option("--out", maps_out, "Output folder")->capture_default_str();
+  maps->add_option("--scale", maps_scale, "Pixels per map pixel")->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kExitOk : kExitBadInput;
+  }
+  try {
+    if (app.got_subcommand("plan")) return plan_command(plan);
+    if (app.got_subcommand("check")) return check_command(check_file, check_sets);
+    if (app.got_subcommand("run")) return run_command(run);
+    if (app.got_subcommand("render")) return render_command(render);
+    if (app.got_subcommand("maps")) return maps_command(map_files, maps_out, maps_scale);
+  } catch (const mrta::InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "error: internal: " << e.what() << "\n";
+    return kExitFailure;
+  }
+  return kExitFailure;
+}

@@ -1,1 +1,131 @@
-// (in progress)
+// Bidding cost per agent per round (issue 4, "Measure"): 50 open tasks, the paper's widths,
+// depth 9, K_b = 1500, "field" travel costs, timed after the first round has built the
+// one-off distance fields. Also the reactive baseline. One benchmark argument per map.
+#include "mrta/alloc/bidder_factory.hpp"
+#include "mrta/io/map_loader.hpp"
+#include "mrta/planning/travel_cost_factory.hpp"
+
+#include "mrta/core/rng.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <memory>
+
+namespace {
+
+using namespace mrta;
+
+class SteadyClock : public StageClock {
+ public:
+  double now_ms() override {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  }
+};
+
+/// A 320x320 map with 40 seeded random blocks, used when an asset map is missing.
+GridMap generated_map() {
+  GridMap map(320, 320);
+  Rng rng(99);
+  for (int b = 0; b < 40; ++b) {
+    const int w = 5 + int(rng.below(30)), h = 5 + int(rng.below(30));
+    const int x0 = int(rng.below(320 - w)), y0 = int(rng.below(320 - h));
+    for (int y = y0; y < y0 + h; ++y)
+      for (int x = x0; x < x0 + w; ++x) map.set_blocked(Cell{x, y}, true);
+  }
+  return map;
+}
+
+/// One map's world: inflated map, the agent's start in the largest free component, and 50
+/// tasks uniform on that component (seeded).
+struct World {
+  std::string name;
+  std::shared_ptr<const GridMap> map;
+  std::vector<Cell> component;  ///< free cells reachable from the agent
+  Announcement announcement;
+  AgentState agent;
+};
+
+World make_world(int index) {
+  const std::string file = std::string(MRTA_SOURCE_DIR) + "/assets/maps/map_" + char('a' + index) + ".png";
+  World w;
+  const bool asset = std::filesystem::exists(file);
+  w.name = asset ? file.substr(file.rfind('/') + 1) : "generated";
+  w.map = std::make_shared<const GridMap>(inflate(asset ? io::load_map_png(file) : generated_map(), 0.4));
+  std::vector<int> labels;
+  const int components = label_components(*w.map, labels);
+  std::vector<std::size_t> sizes(std::size_t(std::max(components, 1)), 0);
+  for (int l : labels) if (l >= 0) ++sizes[std::size_t(l)];
+  const int largest = int(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
+  for (std::size_t i = 0; i < labels.size(); ++i) if (labels[i] == largest) w.component.push_back(w.map->cell(i));
+  Rng rng(2024 + std::uint64_t(index));
+  for (TaskId id = 0; id < 50; ++id) {
+    const Cell c = w.component[rng.below(w.component.size())];
+    w.announcement.tasks.push_back(TaskInfo{id, c, centre_of(c)});
+  }
+  w.agent.start = w.component[rng.below(w.component.size())];
+  w.agent.position = centre_of(w.agent.start);
+  return w;
+}
+
+const World& world(int index) {
+  static std::map<int, World> worlds;
+  if (!worlds.count(index)) worlds.emplace(index, make_world(index));
+  return worlds.at(index);
+}
+
+/// The agent a few cells further along: the next reachable cell in the component list.
+AgentState moved(const World& w, std::size_t step) {
+  AgentState a = w.agent;
+  const auto it = std::find(w.component.begin(), w.component.end(), w.agent.start);
+  const std::size_t base = std::size_t(it - w.component.begin());
+  a.start = w.component[(base + 1 + step % 8) % w.component.size()];
+  a.position = centre_of(a.start) + Vec2(0.3, 0.0);
+  a.start_offset = 0.3;
+  a.current_target = w.announcement.tasks[3].id;
+  a.distance_to_target = 40.0;
+  return a;
+}
+
+void run_rounds(benchmark::State& state, const std::string& method) {
+  const World& w = world(int(state.range(0)));
+  SteadyClock clock;
+  const AuctionDef def;  // the paper's: depth 9, widths 6,5,4,3,3,3,2,1,1, K_b 1500, nearest 6
+  auto bidder = alloc::make_bidder(method, def, planning::make_travel_cost("field", w.map), &clock);
+  const BidSet warm = bidder->bid(w.announcement, w.agent);  // first round: the distance fields
+  BidStats sum;
+  std::size_t step = 0, bids = 0;
+  for (auto _ : state) {
+    const BidSet out = bidder->bid(w.announcement, moved(w, step++));
+    benchmark::DoNotOptimize(out.bids.data());
+    sum.tree_ms += out.stats.tree_ms;
+    sum.refine_ms += out.stats.refine_ms;
+    sum.planner_calls += out.stats.planner_calls;
+    sum.cache_hits += out.stats.cache_hits;
+    sum.tree_nodes += out.stats.tree_nodes;
+    sum.expanded_cells += out.stats.expanded_cells;
+    bids += out.bids.size();
+  }
+  const double n = double(std::max<std::size_t>(step, 1));
+  state.SetLabel(w.name);
+  state.counters["tree_ms"] = sum.tree_ms / n;
+  state.counters["refine_ms"] = sum.refine_ms / n;
+  state.counters["planner_calls"] = double(sum.planner_calls) / n;
+  state.counters["cache_hits"] = double(sum.cache_hits) / n;
+  state.counters["tree_nodes"] = double(sum.tree_nodes) / n;
+  state.counters["expanded_cells"] = double(sum.expanded_cells) / n;
+  state.counters["bids"] = double(bids) / n;
+  state.counters["warm_planner_calls"] = double(warm.stats.planner_calls);
+  state.counters["warm_ms"] = warm.stats.tree_ms + warm.stats.refine_ms;
+}
+
+void BM_SelectiveRound(benchmark::State& state) { run_rounds(state, "selective"); }
+void BM_NearestRound(benchmark::State& state) { run_rounds(state, "nearest"); }
+
+BENCHMARK(BM_SelectiveRound)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NearestRound)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
+
+}  // namespace

@@ -1,7 +1,12 @@
 add_library(mrta_render
   src/image.cpp
+  src/offscreen_context.cpp
+  src/bitmap_font.cpp
+  src/map_layer.cpp
+  src/scene_painter.cpp
   src/renderer.cpp
   src/video_writer.cpp
+  src/video_reader.cpp
   src/frame_sinks.cpp
 )
 target_include_directories(mrta_render PUBLIC include PRIVATE src)

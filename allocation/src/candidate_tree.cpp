@@ -1,1 +1,88 @@
-// (in progress)
+// Candidate tree generation (paper, "Bid Generation" / "Candidate Tree Generation", eq. 3):
+// the children of a node are the K_D open tasks nearest to it, by Euclidean distance, that
+// are not yet in its partial bundle.
+#include "mrta/alloc/candidate_tree.hpp"
+
+#include <algorithm>
+
+namespace mrta::alloc {
+namespace {
+
+using Neighbour = std::pair<std::int32_t, double>;
+
+/// Sorts the `keep` nearest entries of `list` to its front: by distance, then task id.
+void sort_prefix(std::vector<Neighbour>& list, std::size_t keep, const std::vector<TaskInfo>& tasks) {
+  auto nearer = [&tasks](const Neighbour& a, const Neighbour& b) {
+    if (a.second != b.second) return a.second < b.second;
+    return tasks[a.first].id < tasks[b.first].id;
+  };
+  keep = std::min(keep, list.size());
+  std::partial_sort(list.begin(), list.begin() + static_cast<std::ptrdiff_t>(keep), list.end(), nearer);
+  list.resize(keep);
+}
+
+}  // namespace
+
+void NeighbourTable::build(const std::vector<TaskInfo>& tasks, std::size_t keep) {
+  const std::size_t n = tasks.size();
+  keep_ = n == 0 ? 0 : std::min(keep, n - 1);
+  entries_.resize(n * keep_);
+  for (std::size_t i = 0; i < n; ++i) {
+    scratch_.clear();
+    for (std::size_t j = 0; j < n; ++j) {
+      if (j != i) scratch_.emplace_back(static_cast<std::int32_t>(j), distance(tasks[i].position, tasks[j].position));
+    }
+    sort_prefix(scratch_, keep_, tasks);
+    std::copy(scratch_.begin(), scratch_.end(), entries_.begin() + static_cast<std::ptrdiff_t>(i * keep_));
+  }
+}
+
+void CandidateTree::build(const std::vector<TaskInfo>& tasks, const Vec2& root, const std::vector<int>& widths,
+                          int depth) {
+  widths_.assign(widths.begin(), widths.begin() + std::min<std::ptrdiff_t>(depth, std::ssize(widths)));
+  depth_ = static_cast<int>(widths_.size());
+  nodes_.clear();
+  nodes_.push_back(TreeNode{});
+  if (tasks.empty() || depth_ == 0) return;
+
+  // A node at depth D skips at most its D - 1 other bundle members in its own list, so the
+  // first K_{D+1} + D - 1 neighbours always hold its children.
+  std::size_t keep = 0;
+  for (int d = 1; d < depth_; ++d) keep = std::max<std::size_t>(keep, std::size_t(widths_[d]) + d - 1);
+  neighbours_.build(tasks, keep);
+  root_list_.clear();
+  for (std::size_t j = 0; j < tasks.size(); ++j) {
+    root_list_.emplace_back(static_cast<std::int32_t>(j), distance(root, tasks[j].position));
+  }
+  sort_prefix(root_list_, std::size_t(widths_[0]), tasks);
+  in_bundle_.assign(tasks.size(), 0);
+  expand(0);
+}
+
+void CandidateTree::expand(std::int32_t node) {
+  const TreeNode parent = nodes_[node];
+  if (parent.depth == depth_) return;
+  const Neighbour* it = node == 0 ? root_list_.data() : neighbours_.begin(parent.task);
+  const Neighbour* end = node == 0 ? it + root_list_.size() : neighbours_.end(parent.task);
+  int children = 0;
+  for (; it != end && children < widths_[parent.depth]; ++it) {
+    const auto [task, length] = *it;
+    if (in_bundle_[task]) continue;
+    const auto child = static_cast<std::int32_t>(nodes_.size());
+    nodes_.push_back(TreeNode{node, task, node == 0 ? task : parent.first, parent.depth + 1, length,
+                              parent.euclid + length});
+    in_bundle_[task] = 1;
+    expand(child);
+    in_bundle_[task] = 0;
+    ++children;
+  }
+}
+
+std::vector<std::int32_t> CandidateTree::bundle(std::int32_t node) const {
+  std::vector<std::int32_t> tasks;
+  for (std::int32_t v = node; v > 0; v = nodes_[v].parent) tasks.push_back(nodes_[v].task);
+  std::reverse(tasks.begin(), tasks.end());
+  return tasks;
+}
+
+}  // namespace mrta::alloc

@@ -1,1 +1,103 @@
-// (in progress)
+// Winner determination through CBC 2.10 (paper, eq. 1 with R_tot): one binary column per
+// positive bid, one <= 1 row per task and one per agent, maximising the bids' utility.
+#include "cbc_solver.hpp"
+
+#include "set_packing.hpp"
+
+#include <CbcModel.hpp>
+#include <CoinError.hpp>
+#include <OsiClpSolverInterface.hpp>
+
+#include <algorithm>
+#include <climits>
+
+namespace mrta::alloc {
+
+namespace {
+
+/// Rows 0..tasks-1 are the tasks, rows tasks..tasks+agents-1 the agents. CBC minimises, so
+/// the objective is the negated value. The matrix is handed over in one piece: appending
+/// columns one by one to a CoinPackedMatrix costs more than the solve.
+void load_program(const WdpProblem& problem, const std::vector<int>& columns, OsiClpSolverInterface& lp) {
+  const int rows = problem.tasks + problem.agents;
+  std::vector<CoinBigIndex> start{0};
+  std::vector<int> index;
+  std::vector<double> objective;
+  for (int j : columns) {
+    const WdpColumn& column = problem.columns[static_cast<std::size_t>(j)];
+    index.insert(index.end(), column.tasks.begin(), column.tasks.end());
+    index.push_back(problem.tasks + column.agent);
+    start.push_back(static_cast<CoinBigIndex>(index.size()));
+    objective.push_back(-column.value);
+  }
+  const std::vector<double> ones(index.size(), 1.0);
+  const std::vector<double> col_lower(columns.size(), 0.0);
+  const std::vector<double> col_upper(columns.size(), 1.0);
+  const std::vector<double> row_lower(static_cast<std::size_t>(rows), -COIN_DBL_MAX);
+  const std::vector<double> row_upper(static_cast<std::size_t>(rows), 1.0);
+  lp.loadProblem(static_cast<int>(columns.size()), rows, start.data(), index.data(), ones.data(), col_lower.data(),
+                 col_upper.data(), objective.data(), row_lower.data(), row_upper.data());
+  for (int c = 0; c < static_cast<int>(columns.size()); ++c) lp.setInteger(c);
+}
+
+/// Silences the LP solver and skips presolve: these programs are tiny in rows, and Clp's
+/// presolve costs more than it saves on them.
+void configure(OsiSolverInterface& lp) {
+  lp.messageHandler()->setLogLevel(0);
+  lp.setHintParam(OsiDoReducePrint, true, OsiHintTry);
+  lp.setHintParam(OsiDoPresolveInInitial, false, OsiHintDo);
+}
+
+/// The greedy packing as a 0/1 vector over `columns`, a first incumbent for the node limit.
+std::vector<double> greedy_start(const WdpProblem& problem, const std::vector<int>& columns) {
+  std::vector<double> x(columns.size(), 0.0);
+  for (int j : greedy_packing(problem, columns)) {
+    x[static_cast<std::size_t>(std::lower_bound(columns.begin(), columns.end(), j) - columns.begin())] = 1.0;
+  }
+  return x;
+}
+
+SolveStatus status_of(const CbcModel& model) {
+  if (model.bestSolution() == nullptr) return SolveStatus::Failed;
+  if (model.isProvenOptimal()) return SolveStatus::Optimal;
+  return SolveStatus::Feasible;
+}
+
+}  // namespace
+
+SolveResult CbcSolver::solve(const WdpProblem& problem) {
+  check_problem(problem);
+  const std::vector<int> columns = positive_columns(problem);
+  SolveResult result;
+  result.status = SolveStatus::Optimal;
+  if (columns.empty()) return result;
+  try {
+    OsiClpSolverInterface lp;
+    configure(lp);
+    load_program(problem, columns, lp);
+    CbcModel model(lp);
+    model.setLogLevel(0);
+    model.messageHandler()->setLogLevel(0);
+    configure(*model.solver());
+    model.setMaximumNodes(static_cast<int>(std::clamp<std::int64_t>(def_.node_limit, 0, INT_MAX)));
+    const std::vector<double> start = greedy_start(problem, columns);
+    model.setBestSolution(start.data(), static_cast<int>(start.size()), COIN_DBL_MAX, true);
+    model.initialSolve();
+    model.branchAndBound();
+    result.status = status_of(model);
+    result.nodes = model.getNodeCount();
+    if (result.status == SolveStatus::Failed) return result;
+    const double* x = model.bestSolution();
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      if (x[c] > 0.5) result.chosen.push_back(columns[c]);
+    }
+  } catch (const CoinError&) {
+    return SolveResult{};
+  }
+  // Never hand out a packing that breaks a row, whatever CBC's tolerances allowed.
+  if (!is_packing(problem, result.chosen)) return SolveResult{};
+  result.objective = packing_value(problem, result.chosen);
+  return result;
+}
+
+}  // namespace mrta::alloc

@@ -1,1 +1,155 @@
-// (in progress)
+// The central coordinator (paper, "Problem Formulation" stages i and iii; "Centralized
+// Optimization" for R_tot): announce, check bids, solve the set packing, map back.
+#include "mrta/alloc/coordinator.hpp"
+
+#include "set_packing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+
+namespace mrta::alloc {
+
+namespace {
+
+/// A bid that passed the checks, with where it came from.
+struct ValidBid {
+  std::size_t entry = 0;  // index into the AgentBids vector
+  int bid = 0;            // index into that entry's bids
+  AgentId agent_id = 0;
+  int agent = 0;          // dense agent index
+  double utility = 0.0;   // R_tot - cost
+  std::vector<int> tasks; // dense task indices
+};
+
+/// Dense task indices of a bid, or nothing when the bid must be dropped.
+std::optional<std::vector<int>> dense_tasks(const Bid& bid, const std::vector<TaskInfo>& open) {
+  if (bid.tasks.empty() || !std::isfinite(bid.cost)) return std::nullopt;
+  std::vector<int> dense;
+  for (TaskId id : bid.tasks) {
+    auto it = std::lower_bound(open.begin(), open.end(), id,
+                               [](const TaskInfo& t, TaskId key) { return t.id < key; });
+    if (it == open.end() || it->id != id) return std::nullopt;
+    dense.push_back(static_cast<int>(it - open.begin()));
+  }
+  std::vector<int> sorted = dense;
+  std::sort(sorted.begin(), sorted.end());
+  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) return std::nullopt;
+  return dense;
+}
+
+/// The valid bids of a round; agents get dense indices by increasing id.
+std::vector<ValidBid> collect_bids(const std::vector<AgentBids>& bids, const Announcement& last,
+                                   const Auctioneer& auctioneer, int& agents) {
+  std::map<AgentId, int> dense_agent;
+  for (const AgentBids& entry : bids) dense_agent.emplace(entry.agent, 0);
+  agents = 0;
+  for (auto& [id, index] : dense_agent) index = agents++;
+  std::vector<ValidBid> valid;
+  for (std::size_t e = 0; e < bids.size(); ++e) {
+    for (std::size_t b = 0; b < bids[e].bids.size(); ++b) {
+      const Bid& bid = bids[e].bids[b];
+      std::optional<std::vector<int>> tasks = dense_tasks(bid, last.tasks);
+      if (!tasks) continue;
+      const double utility = auctioneer.bundle_reward(bid.tasks.size()) - bid.cost;
+      valid.push_back(ValidBid{e, static_cast<int>(b), bids[e].agent, dense_agent[bids[e].agent],
+                               utility, std::move(*tasks)});
+    }
+  }
+  return valid;
+}
+
+/// The liveness rule's pick: highest utility, then lowest agent id, then lowest bid index.
+std::size_t liveness_pick(const std::vector<ValidBid>& valid) {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < valid.size(); ++i) {
+    const ValidBid& a = valid[i];
+    const ValidBid& b = valid[best];
+    if (a.utility != b.utility ? a.utility > b.utility
+                               : (a.agent_id != b.agent_id ? a.agent_id < b.agent_id : a.bid < b.bid)) {
+      best = i;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+double bundle_reward(double reward, double alpha, std::size_t size) {
+  if (alpha == 1.0) return reward * static_cast<double>(size);
+  return reward * (1.0 - std::pow(alpha, static_cast<double>(size))) / (1.0 - alpha);
+}
+
+Coordinator::Coordinator(const AuctionDef& def, std::unique_ptr<WinnerSolver> solver)
+    : def_(def),
+      solver_(solver ? std::move(solver) : make_solver(def.solver)),
+      fallback_(make_solver("exact")),
+      solver_name_(solver_->name()) {}
+
+Announcement Coordinator::announce(std::int64_t time, const std::vector<TaskInfo>& open) {
+  last_.time = time;
+  last_.tasks = open;
+  auto by_id = [](const TaskInfo& a, const TaskInfo& b) { return a.id < b.id; };
+  std::stable_sort(last_.tasks.begin(), last_.tasks.end(), by_id);
+  auto same_id = [](const TaskInfo& a, const TaskInfo& b) { return a.id == b.id; };
+  last_.tasks.erase(std::unique(last_.tasks.begin(), last_.tasks.end(), same_id), last_.tasks.end());
+  return last_;
+}
+
+double Coordinator::bundle_reward(std::size_t size) const {
+  return alloc::bundle_reward(def_.reward, def_.alpha, size);
+}
+
+RoundOutcome Coordinator::allocate(const std::vector<AgentBids>& bids) {
+  RoundOutcome outcome;
+  for (const AgentBids& entry : bids) outcome.assignments.push_back(Assignment{entry.agent, {}, -1});
+  WdpProblem problem;
+  problem.tasks = static_cast<int>(last_.tasks.size());
+  const std::vector<ValidBid> valid = collect_bids(bids, last_, *this, problem.agents);
+  std::vector<std::size_t> column_bid;  // column -> index into valid
+  for (std::size_t i = 0; i < valid.size(); ++i) {
+    if (valid[i].utility <= 0.0) continue;
+    problem.columns.push_back(WdpColumn{valid[i].agent, valid[i].tasks, valid[i].utility});
+    column_bid.push_back(i);
+  }
+  outcome.columns = static_cast<std::int64_t>(problem.columns.size());
+  const SolveResult result = solve(problem, outcome);
+  std::vector<std::size_t> winners;
+  for (int j : result.chosen) winners.push_back(column_bid[static_cast<std::size_t>(j)]);
+  if (winners.empty() && !valid.empty()) {
+    winners.push_back(liveness_pick(valid));
+    outcome.liveness_rule = true;
+  }
+  for (std::size_t i : winners) {
+    Assignment& a = outcome.assignments[valid[i].entry];
+    a.bid = valid[i].bid;
+    a.tasks = bids[valid[i].entry].bids[static_cast<std::size_t>(a.bid)].tasks;
+    outcome.objective += valid[i].utility;
+  }
+  return outcome;
+}
+
+SolveResult Coordinator::solve(const WdpProblem& problem, RoundOutcome& outcome) {
+  SolveResult result = solver_->solve(problem);
+  outcome.solver = label(*solver_);
+  // An answer that is not a packing counts as a failure too: the fallback is exact.
+  if (result.status == SolveStatus::Failed || !is_packing(problem, result.chosen)) {
+    result = fallback_->solve(problem);
+    outcome.solver = label(*fallback_);
+    outcome.fallback = true;
+  }
+  outcome.status = result.status;
+  return result;
+}
+
+const char* Coordinator::label(const WinnerSolver& solver) const {
+  // RoundOutcome::solver is a plain pointer: built-in names point to literals that outlive
+  // the coordinator; any other solver's name lives as long as the coordinator.
+  const std::string name = solver.name();
+  if (name == "cbc") return "cbc";
+  if (name == "exact") return "exact";
+  return solver_name_.c_str();
+}
+
+}  // namespace mrta::alloc

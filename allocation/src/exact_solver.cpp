@@ -1,1 +1,291 @@
-// (in progress)
+// Exact winner determination (paper, eq. 1 with R_tot, "Centralized Optimization").
+//
+// Depth-first branch and bound over agents: each agent in turn takes one of its columns
+// that fits the tasks used so far, or none; the tree is never deeper than the agent count.
+// The bound at a node is the Lagrangian bound of lagrangian.hpp on what is left:
+//   value so far + sum of p_t over free tasks + sum over remaining agents of
+//   max(0, best reduced value v_j - p(B_j) among its columns that fit),
+// valid for any prices p >= 0. With p = 0 it is "each remaining agent's best fitting bid",
+// enough for a handful of agents. That bound counts every remaining agent in full even when
+// they all want the same tasks (8 agents with clustered starts: minutes, TOOLCHAIN.md), so
+// past a small node budget the search restarts with prices from subgradient descent (close
+// to the LP duals) at the root, re-prices the subtrees of the first levels, and remembers
+// bounds of finished subtrees by (level, used tasks) in a MemoTable.
+#include "exact_solver.hpp"
+
+#include "lagrangian.hpp"
+#include "memo_table.hpp"
+#include "set_packing.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace mrta::alloc {
+
+namespace {
+
+constexpr double kTolerance = 1e-9;           // a solution must beat the incumbent by this much
+constexpr std::int64_t kPlainBudget = 1000;  // nodes searched with p = 0 before pricing
+constexpr std::size_t kRepriceDepth = 2;      // subtrees at levels 1..2 get their own prices
+constexpr std::size_t kRepriceMinAgents = 3;  // ... while at least this many agents remain
+constexpr DescentDef kRootDescent{300, 5};
+constexpr DescentDef kNodeDescent{30, 3};
+
+/// Task prices of one subtree and what follows from them.
+struct Pricing {
+  std::vector<double> prices;        // per task; 0 on tasks used above the subtree
+  std::vector<double> reduced;       // per pool column: v_j - p(B_j)
+  std::vector<double> column_price;  // per pool column: p(B_j)
+  AgentLists lists;                  // per agent: usable columns, reduced value decreasing
+};
+
+/// Branch and bound over a column pool; the incumbent survives restarts.
+class Search {
+ public:
+  explicit Search(const ColumnPool& pool)
+      : pool_(pool), used_(static_cast<std::size_t>(pool.words), 0), pricing_(1),
+        memo_(pool.words) {}
+
+  /// Root prices: every column listed by reduced value; agents ordered by their best one.
+  void set_root_prices(std::vector<double> prices);
+  /// Re-prices the subtrees of the first levels from now on.
+  void enable_repricing() { reprice_ = true; }
+  /// Searches until done (true) or until `node_cap` nodes were spent in total (false).
+  bool run(std::int64_t node_cap);
+  /// Keeps a packing (pool columns) if it beats the incumbent.
+  void offer(const std::vector<int>& columns);
+
+  double best() const { return best_; }
+  const std::vector<int>& best_choice() const { return best_choice_; }
+  std::int64_t nodes() const { return nodes_; }
+
+ private:
+  void dfs(std::size_t level, double gained);
+  void expand(std::size_t level, double gained);
+  bool reprice(std::size_t level, double gained);
+  void fill_pricing(Pricing& out, std::vector<double> prices, AgentLists lists) const;
+  double best_reduced(int agent) const;
+  bool fits(int c) const;
+  void take(int c);
+  void drop(int c);
+
+  const ColumnPool& pool_;
+  std::vector<std::uint64_t> used_;
+  std::vector<Pricing> pricing_;  // slot 0: root; slot L: the subtree at level L on the path
+  std::size_t ctx_ = 0;           // slot of the prices in force
+  std::vector<int> order_;        // agents in branching order
+  double free_price_ = 0.0;       // sum of the prices in force over free tasks
+  bool reprice_ = false;
+  std::vector<int> stack_;
+  double best_ = 0.0;
+  std::vector<int> best_choice_;
+  MemoTable memo_;
+  std::int64_t nodes_ = 0;
+  std::int64_t node_cap_ = 0;
+  bool stopped_ = false;
+};
+
+void Search::fill_pricing(Pricing& out, std::vector<double> prices, AgentLists lists) const {
+  out.prices = std::move(prices);
+  out.reduced.assign(pool_.value.size(), 0.0);
+  out.column_price.assign(pool_.value.size(), 0.0);
+  for (auto& list : lists) {
+    for (int c : list) {
+      const auto j = static_cast<std::size_t>(c);
+      for (int t : pool_.tasks_of(c)) out.column_price[j] += out.prices[static_cast<std::size_t>(t)];
+      out.reduced[j] = pool_.value[j] - out.column_price[j];
+    }
+    // Ties keep the lowest column index first, so that equal answers resolve the same way.
+    std::sort(list.begin(), list.end(), [&](int a, int b) {
+      const double ra = out.reduced[static_cast<std::size_t>(a)];
+      const double rb = out.reduced[static_cast<std::size_t>(b)];
+      return ra != rb ? ra > rb : a < b;
+    });
+  }
+  out.lists = std::move(lists);
+}
+
+void Search::set_root_prices(std::vector<double> prices) {
+  pricing_.resize(std::min<std::size_t>(kRepriceDepth, static_cast<std::size_t>(pool_.agents)) + 1);
+  fill_pricing(pricing_[0], std::move(prices), pool_.by_agent);
+  const Pricing& root = pricing_[0];
+  order_.clear();
+  for (int a = 0; a < pool_.agents; ++a) {
+    if (!root.lists[static_cast<std::size_t>(a)].empty()) order_.push_back(a);
+  }
+  auto best_of = [&](int a) { return root.reduced[static_cast<std::size_t>(root.lists[a].front())]; };
+  std::stable_sort(order_.begin(), order_.end(), [&](int a, int b) { return best_of(a) > best_of(b); });
+}
+
+bool Search::run(std::int64_t node_cap) {
+  node_cap_ = node_cap;
+  stopped_ = false;
+  ctx_ = 0;
+  free_price_ = std::accumulate(pricing_[0].prices.begin(), pricing_[0].prices.end(), 0.0);
+  dfs(0, 0.0);
+  return !stopped_;
+}
+
+void Search::offer(const std::vector<int>& columns) {
+  double value = 0.0;
+  for (int c : columns) value += pool_.value[static_cast<std::size_t>(c)];
+  if (value <= best_ + kTolerance) return;
+  best_ = value;
+  best_choice_ = columns;
+}
+
+bool Search::fits(int c) const {
+  const std::uint64_t* mask = pool_.mask(c);
+  for (std::size_t w = 0; w < used_.size(); ++w) {
+    if (mask[w] & used_[w]) return false;
+  }
+  return true;
+}
+
+void Search::take(int c) {
+  const std::uint64_t* mask = pool_.mask(c);
+  for (std::size_t w = 0; w < used_.size(); ++w) used_[w] |= mask[w];
+  free_price_ -= pricing_[ctx_].column_price[static_cast<std::size_t>(c)];
+}
+
+void Search::drop(int c) {
+  const std::uint64_t* mask = pool_.mask(c);
+  for (std::size_t w = 0; w < used_.size(); ++w) used_[w] &= ~mask[w];
+}
+
+double Search::best_reduced(int agent) const {
+  const Pricing& cur = pricing_[ctx_];
+  for (int c : cur.lists[static_cast<std::size_t>(agent)]) {
+    const double r = cur.reduced[static_cast<std::size_t>(c)];
+    if (r <= 0.0) return 0.0;
+    if (fits(c)) return r;
+  }
+  return 0.0;
+}
+
+void Search::dfs(std::size_t level, double gained) {
+  if (stopped_) return;
+  if (++nodes_ > node_cap_) {
+    stopped_ = true;
+    return;
+  }
+  if (level == order_.size()) {
+    if (gained > best_ + kTolerance) {
+      best_ = gained;
+      best_choice_ = stack_;
+    }
+    return;
+  }
+  const bool memo = level > 0 && level + 1 < order_.size();
+  if (memo && gained + memo_.find(level, used_) <= best_ + kTolerance) return;
+  if (reprice_ && level >= 1 && level <= kRepriceDepth && order_.size() - level >= kRepriceMinAgents) {
+    const std::size_t saved_ctx = ctx_;
+    const double saved_price = free_price_;
+    if (reprice(level, gained)) expand(level, gained);
+    ctx_ = saved_ctx;
+    free_price_ = saved_price;
+  } else {
+    expand(level, gained);
+  }
+  // A finished subtree found nothing above best_: its completions are worth <= best_ - gained.
+  if (memo && !stopped_) memo_.store(level, used_, best_ - gained);
+}
+
+/// Prices for the subtree at `level` by a short descent from the prices in force; false when
+/// its bound already shows the subtree cannot beat the incumbent.
+bool Search::reprice(std::size_t level, double gained) {
+  const Pricing& parent = pricing_[ctx_];
+  AgentLists lists(static_cast<std::size_t>(pool_.agents));
+  for (std::size_t k = level; k < order_.size(); ++k) {
+    const auto a = static_cast<std::size_t>(order_[k]);
+    for (int c : parent.lists[a]) {
+      if (fits(c)) lists[a].push_back(c);
+    }
+  }
+  std::vector<double> p = parent.prices;
+  for (std::size_t t = 0; t < p.size(); ++t) {
+    if (used_[t / 64] & (std::uint64_t{1} << (t % 64))) p[t] = 0.0;
+  }
+  Descent d = descend(pool_, lists, std::move(p), kNodeDescent, [&] { return best_ - gained; }, nullptr);
+  if (gained + d.bound <= best_ + kTolerance) return false;
+  fill_pricing(pricing_[level], std::move(d.prices), std::move(lists));
+  ctx_ = level;
+  free_price_ = std::accumulate(pricing_[level].prices.begin(), pricing_[level].prices.end(), 0.0);
+  return true;
+}
+
+void Search::expand(std::size_t level, double gained) {
+  const Pricing& cur = pricing_[ctx_];
+  double rest = 0.0;  // optimistic reduced value of the agents after this one
+  for (std::size_t k = level + 1; k < order_.size(); ++k) rest += best_reduced(order_[k]);
+  const double base = gained + free_price_ + rest;  // bound of taking none here
+  if (base + best_reduced(order_[level]) <= best_ + kTolerance) return;
+  // A child's bound is at most base + its reduced value, and the list is sorted by it.
+  for (int c : cur.lists[static_cast<std::size_t>(order_[level])]) {
+    if (base + cur.reduced[static_cast<std::size_t>(c)] <= best_ + kTolerance) break;
+    if (!fits(c)) continue;
+    const double saved = free_price_;
+    take(c);
+    stack_.push_back(c);
+    dfs(level + 1, gained + pool_.value[static_cast<std::size_t>(c)]);
+    stack_.pop_back();
+    drop(c);
+    free_price_ = saved;
+    if (stopped_) return;
+  }
+  if (base > best_ + kTolerance) dfs(level + 1, gained);
+}
+
+/// Root prices by a long descent; its picks, packed by value and (every tenth iteration)
+/// all columns packed by reduced value, are offered as incumbents on the way.
+std::vector<double> root_prices(const ColumnPool& pool, Search& search) {
+  std::vector<int> all(pool.value.size());
+  std::iota(all.begin(), all.end(), 0);
+  auto heuristics = [&](const std::vector<double>& p, const std::vector<int>& pick, int it) {
+    std::vector<int> picked;
+    for (int c : pick) {
+      if (c >= 0) picked.push_back(c);
+    }
+    search.offer(pack_greedily(pool, picked, pool.value));
+    if (it % 10 != 0) return;
+    std::vector<double> reduced = pool.value;
+    for (std::size_t c = 0; c < reduced.size(); ++c) {
+      for (int t : pool.tasks_of(static_cast<int>(c))) reduced[c] -= p[static_cast<std::size_t>(t)];
+    }
+    search.offer(pack_greedily(pool, all, reduced));
+  };
+  std::vector<double> zero(static_cast<std::size_t>(pool.tasks), 0.0);
+  return descend(pool, pool.by_agent, zero, kRootDescent, [&] { return search.best(); }, heuristics).prices;
+}
+
+}  // namespace
+
+SolveResult ExactSolver::solve(const WdpProblem& problem) {
+  check_problem(problem);
+  const std::vector<int> columns = positive_columns(problem);
+  SolveResult result;
+  result.status = SolveStatus::Optimal;
+  if (columns.empty()) return result;
+
+  const ColumnPool pool = make_pool(problem, columns);
+  Search search(pool);
+  std::vector<int> every(columns.size());
+  std::iota(every.begin(), every.end(), 0);
+  search.offer(pack_greedily(pool, every, pool.value));
+  search.set_root_prices(std::vector<double>(static_cast<std::size_t>(pool.tasks), 0.0));
+  const std::int64_t limit = std::max<std::int64_t>(def_.node_limit, 0);
+  bool done = search.run(std::min(limit, kPlainBudget));
+  if (!done && limit > kPlainBudget) {
+    search.set_root_prices(root_prices(pool, search));
+    search.enable_repricing();
+    done = search.run(limit);
+  }
+  for (int c : search.best_choice()) result.chosen.push_back(pool.original[static_cast<std::size_t>(c)]);
+  std::sort(result.chosen.begin(), result.chosen.end());
+  result.objective = packing_value(problem, result.chosen);
+  result.status = done ? SolveStatus::Optimal : SolveStatus::Feasible;
+  result.nodes = search.nodes();
+  return result;
+}
+
+}  // namespace mrta::alloc

@@ -1,1 +1,60 @@
-// (in progress)
+// The reactive baseline of the paper's evaluation ("Scenario 1"): single-task bids on the
+// nearest open tasks, priced with the true path cost and the switching penalty.
+#include "mrta/alloc/nearest_bidder.hpp"
+
+#include "mrta/alloc/bidder_factory.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace mrta::alloc {
+
+NearestBidder::NearestBidder(const AuctionDef& def, std::unique_ptr<TravelCost> cost_model, StageClock* clock)
+    : def_(def), cost_model_(std::move(cost_model)), cache_(*cost_model_), clock_(clock) {}
+
+BidSet NearestBidder::bid(const Announcement& announcement, const AgentState& self) {
+  const auto now = [this] { return clock_ ? clock_->now_ms() : 0.0; };
+  const double t0 = now();
+  const std::int64_t calls0 = cache_.planner_calls(), hits0 = cache_.cache_hits();
+  const std::uint64_t expanded0 = cost_model_->stats().expanded_cells;
+  cache_.begin_round(self);
+  const std::vector<std::size_t> picks = nearest_tasks(announcement.tasks, self.position);
+  const double t1 = now();
+
+  BidSet out;
+  for (std::size_t i : picks) {
+    const TaskInfo& task = announcement.tasks[i];
+    const CostResult travel = cache_.from_agent(task);
+    if (!travel.ok()) continue;  // unreachable: no bid
+    const double penalty = switching_penalty(def_, self, task.id);
+    out.bids.push_back(Bid{{task.id}, travel.cost + penalty});
+    out.details.push_back(BidDetail{travel.cost, penalty});
+  }
+  const double t2 = now();
+  out.stats.tree_nodes = static_cast<std::int64_t>(picks.size());
+  out.stats.planner_calls = cache_.planner_calls() - calls0;
+  out.stats.cache_hits = cache_.cache_hits() - hits0;
+  out.stats.expanded_cells = static_cast<std::int64_t>(cost_model_->stats().expanded_cells - expanded0);
+  out.stats.tree_ms = t1 - t0;
+  out.stats.refine_ms = t2 - t1;
+  return out;
+}
+
+void NearestBidder::forget(const TaskInfo& task) { cache_.forget(task); }
+
+std::vector<std::size_t> NearestBidder::nearest_tasks(const std::vector<TaskInfo>& tasks,
+                                                      const Vec2& position) const {
+  std::vector<double> dist(tasks.size());
+  for (std::size_t i = 0; i < tasks.size(); ++i) dist[i] = distance(position, tasks[i].position);
+  std::vector<std::size_t> order(tasks.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  const std::size_t keep = std::min(order.size(), static_cast<std::size_t>(std::max(def_.nearest, 0)));
+  std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(keep), order.end(),
+                    [&](std::size_t a, std::size_t b) {
+                      return dist[a] != dist[b] ? dist[a] < dist[b] : tasks[a].id < tasks[b].id;
+                    });
+  order.resize(keep);
+  return order;
+}
+
+}  // namespace mrta::alloc

@@ -1,1 +1,68 @@
-// (in progress)
+// The segment lookup table of "Bundle Cost Estimation": a transition between two task
+// locations costs the same in every bundle and, the map being static, in every round.
+#include "mrta/alloc/segment_cache.hpp"
+
+#include <algorithm>
+
+namespace mrta::alloc {
+
+void SegmentCache::begin_round(const AgentState& self) {
+  start_ = self.start;
+  start_offset_ = self.start_offset;
+  agent_round_.clear();
+}
+
+CostResult SegmentCache::from_agent(const TaskInfo& task) {
+  if (auto it = agent_round_.find(task.id); it != agent_round_.end()) {
+    ++cache_hits_;
+    return it->second;
+  }
+  ++planner_calls_;
+  CostResult r = cost_model_.cost(start_, task.cell);
+  if (r.ok()) r.cost = start_offset_ + r.cost;
+  agent_round_.emplace(task.id, r);
+  return r;
+}
+
+std::optional<CostResult> SegmentCache::find_between(const TaskInfo& from, const TaskInfo& to) {
+  const auto it = pairs_.find(key(from.id, to.id));
+  if (it == pairs_.end()) return std::nullopt;
+  ++cache_hits_;
+  return it->second;
+}
+
+CostResult SegmentCache::between(const TaskInfo& from, const TaskInfo& to) {
+  if (auto hit = find_between(from, to)) return *hit;
+  const std::uint64_t k = key(from.id, to.id);
+  ++planner_calls_;
+  const CostResult r = cost_model_.cost(from.cell, to.cell);
+  pairs_.emplace(k, r);
+  link(from.id, to.id);
+  return r;
+}
+
+void SegmentCache::forget(const TaskInfo& task) {
+  agent_round_.erase(task.id);
+  if (auto it = partners_.find(task.id); it != partners_.end()) {
+    for (TaskId other : it->second) {
+      pairs_.erase(key(task.id, other));
+      pairs_.erase(key(other, task.id));
+      if (auto back = partners_.find(other); back != partners_.end()) std::erase(back->second, task.id);
+    }
+    partners_.erase(it);
+  }
+  cost_model_.release(task.cell);
+}
+
+std::uint64_t SegmentCache::key(TaskId from, TaskId to) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(from)) << 32) | static_cast<std::uint32_t>(to);
+}
+
+void SegmentCache::link(TaskId a, TaskId b) {
+  auto& of_a = partners_[a];
+  if (std::find(of_a.begin(), of_a.end(), b) != of_a.end()) return;  // the reverse segment linked them
+  of_a.push_back(b);
+  partners_[b].push_back(a);
+}
+
+}  // namespace mrta::alloc

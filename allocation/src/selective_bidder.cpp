@@ -1,1 +1,65 @@
-// (in progress)
+// The paper's bid generation ("Bid Generation"): candidate tree, then best-first refinement.
+#include "mrta/alloc/selective_bidder.hpp"
+
+#include <stdexcept>
+
+namespace mrta::alloc {
+namespace {
+
+void check(const AuctionDef& def) {
+  if (def.depth < 1) throw std::invalid_argument("selective bidder: auction.depth must be at least 1");
+  if (std::ssize(def.widths) < def.depth) {
+    throw std::invalid_argument("selective bidder: auction.widths needs at least auction.depth = " +
+                                std::to_string(def.depth) + " entries");
+  }
+  for (int w : def.widths) {
+    if (w < 1) throw std::invalid_argument("selective bidder: every auction.widths entry must be at least 1");
+  }
+  if (def.bundles < 1) throw std::invalid_argument("selective bidder: auction.bundles must be at least 1");
+}
+
+}  // namespace
+
+SelectiveBidder::SelectiveBidder(const AuctionDef& def, std::unique_ptr<TravelCost> cost_model, StageClock* clock)
+    : def_(def), cost_model_(std::move(cost_model)), cache_(*cost_model_), clock_(clock) {
+  check(def_);
+}
+
+BidSet SelectiveBidder::bid(const Announcement& announcement, const AgentState& self) {
+  const auto now = [this] { return clock_ ? clock_->now_ms() : 0.0; };
+  const double t0 = now();
+  const std::int64_t calls0 = cache_.planner_calls(), hits0 = cache_.cache_hits();
+  const std::uint64_t expanded0 = cost_model_->stats().expanded_cells;
+  cache_.begin_round(self);
+  tree_.build(announcement.tasks, self.position, def_.widths, def_.depth);
+  const double t1 = now();
+  const std::vector<RefinedBundle>& refined = refinement_.run(tree_, announcement.tasks, self, def_, cache_);
+  BidSet out = to_bids(refined, announcement.tasks);
+  const double t2 = now();
+
+  out.stats.tree_nodes = static_cast<std::int64_t>(tree_.candidates());
+  out.stats.planner_calls = cache_.planner_calls() - calls0;
+  out.stats.cache_hits = cache_.cache_hits() - hits0;
+  out.stats.expanded_cells = static_cast<std::int64_t>(cost_model_->stats().expanded_cells - expanded0);
+  out.stats.tree_ms = t1 - t0;
+  out.stats.refine_ms = t2 - t1;
+  return out;
+}
+
+void SelectiveBidder::forget(const TaskInfo& task) { cache_.forget(task); }
+
+BidSet SelectiveBidder::to_bids(const std::vector<RefinedBundle>& refined, const std::vector<TaskInfo>& tasks) const {
+  BidSet out;
+  out.bids.reserve(refined.size());
+  out.details.reserve(refined.size());
+  for (const RefinedBundle& r : refined) {
+    Bid bid;
+    for (std::int32_t t : tree_.bundle(r.node)) bid.tasks.push_back(tasks[t].id);
+    bid.cost = r.travel_cost + r.penalty;
+    out.bids.push_back(std::move(bid));
+    out.details.push_back(BidDetail{r.travel_cost, r.penalty});
+  }
+  return out;
+}
+
+}  // namespace mrta::alloc

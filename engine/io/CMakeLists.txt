@@ -1,7 +1,15 @@
 add_library(mrta_io
   src/map_loader.cpp
   src/scenario_loader.cpp
+  src/scenario_read.cpp
+  src/scenario_checks.cpp
+  src/schema.cpp
+  src/overrides.cpp
+  src/yaml_reader.cpp
+  src/did_you_mean.cpp
   src/atomic_file.cpp
+  src/text_format.cpp
+  src/json_writer.cpp
 )
 target_include_directories(mrta_io PUBLIC include PRIVATE src)
 target_link_libraries(mrta_io PUBLIC mrta_core PRIVATE PNG::PNG yaml-cpp)

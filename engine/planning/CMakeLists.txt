@@ -1,6 +1,8 @@
 add_library(mrta_planning
+  src/grid_graph.cpp
   src/astar.cpp
   src/distance_field.cpp
+  src/field_travel_cost.cpp
   src/travel_cost_factory.cpp
 )
 target_include_directories(mrta_planning PUBLIC include PRIVATE src)

@@ -1,1 +1,97 @@
-// (in progress)
+#include "mrta/render/renderer.hpp"
+
+#include "map_layer.hpp"
+#include "offscreen_context.hpp"
+#include "scene_painter.hpp"
+
+#include <algorithm>
+#include <array>
+#include <stdexcept>
+#include <string>
+
+namespace mrta::render {
+
+namespace {
+
+constexpr std::array<Rgb, 8> kPalette = {{
+    {220, 40, 40},    // red
+    {40, 90, 220},    // blue
+    {245, 140, 20},   // orange
+    {140, 70, 180},   // purple
+    {0, 150, 150},    // teal
+    {140, 90, 50},    // brown
+    {210, 50, 170},   // magenta
+    {130, 130, 20},   // olive
+}};
+
+// Font pixels grow with the frame so the counter stays ~4% of its height, readable when the
+// figure is shrunk to a paper column.
+int label_dot(int pixel_width, int pixel_height) { return std::max(2, std::min(pixel_width, pixel_height) / 160); }
+
+}  // namespace
+
+Rgb agent_colour(int index) {
+  const int n = int(kPalette.size());
+  return kPalette[std::size_t(((index % n) + n) % n)];
+}
+
+struct Renderer::Impl {
+  Impl(int map_w, int map_h, const RenderStyle& s)
+      : map_width(map_w),
+        map_height(map_h),
+        style(s),
+        scene(scene_style_for(map_w, map_h)),
+        context(map_w * s.scale, map_h * s.scale, s.supersample) {}
+
+  int map_width;
+  int map_height;
+  RenderStyle style;
+  SceneStyle scene;
+  OffscreenContext context;
+  MapLayer map_layer;
+};
+
+Renderer::Renderer(int map_width, int map_height, const RenderStyle& style) {
+  if (map_width <= 0 || map_height <= 0 || style.scale <= 0 ||
+      (style.supersample != 1 && style.supersample != 2 && style.supersample != 4)) {
+    throw std::runtime_error("Renderer: bad map size " + std::to_string(map_width) + "x" +
+                             std::to_string(map_height) + ", scale " + std::to_string(style.scale) +
+                             " or supersample " + std::to_string(style.supersample));
+  }
+  impl_ = std::make_unique<Impl>(map_width, map_height, style);
+}
+
+Renderer::~Renderer() = default;
+
+int Renderer::width() const { return impl_->context.width(); }
+
+int Renderer::height() const { return impl_->context.height(); }
+
+Image Renderer::draw(const WorldSnapshot& snapshot) {
+  Impl& r = *impl_;
+  if (snapshot.map != nullptr && (snapshot.map->width() != r.map_width || snapshot.map->height() != r.map_height)) {
+    throw std::runtime_error("Renderer: snapshot map is " + std::to_string(snapshot.map->width()) + "x" +
+                             std::to_string(snapshot.map->height()) + ", renderer was made for " +
+                             std::to_string(r.map_width) + "x" + std::to_string(r.map_height));
+  }
+  r.context.make_current();
+  const int ss = r.context.supersample();
+  const int w = r.context.width() * ss;  // drawing size
+  const int h = r.context.height() * ss;
+  const double ppu = r.style.scale * ss;
+  begin_frame(w, h, r.map_width, r.map_height, r.scene);
+  if (snapshot.map != nullptr) r.map_layer.draw(*snapshot.map, r.scene.obstacle);
+  draw_tasks(snapshot.completed_tasks, true, r.scene, ppu);
+  draw_paths(snapshot.agents, r.scene, ppu);
+  draw_tasks(snapshot.open_tasks, false, r.scene, ppu);
+  draw_agents(snapshot.agents, r.scene, ppu);
+  if (r.style.step_counter) {
+    const int dot = label_dot(r.context.width(), r.context.height()) * ss;
+    draw_label("t = " + std::to_string(snapshot.time), dot, r.scene, w, h, r.map_width, r.map_height);
+  }
+  return r.context.read_image();
+}
+
+int Renderer::map_uploads() const { return impl_->map_layer.uploads(); }
+
+}  // namespace mrta::render

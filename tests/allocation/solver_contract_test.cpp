@@ -1,1 +1,273 @@
-// (in progress)
+// Winner solvers (paper, eq. 1 with R_tot): a unit test, the contract every WinnerSolver
+// passes (TYPED_TEST over "cbc" and "exact"), agreement on random instances, brute force.
+#include "mrta/alloc/coordinator.hpp"
+#include "mrta/alloc/winner_solver.hpp"
+#include "mrta/core/rng.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+namespace mrta::alloc {
+namespace {
+
+/// Checked independently of the solvers: chosen columns distinct, task- and agent-disjoint.
+bool feasible(const WdpProblem& p, const std::vector<int>& chosen) {
+  std::set<int> agents, tasks, columns;
+  for (int j : chosen) {
+    if (j < 0 || j >= static_cast<int>(p.columns.size()) || !columns.insert(j).second) return false;
+    if (!agents.insert(p.columns[j].agent).second) return false;
+    for (int t : p.columns[j].tasks) {
+      if (!tasks.insert(t).second) return false;
+    }
+  }
+  return true;
+}
+
+double value_of(const WdpProblem& p, const std::vector<int>& chosen) {
+  double sum = 0.0;
+  for (int j : chosen) sum += p.columns[j].value;
+  return sum;
+}
+
+/// Best packing by enumerating, agent by agent, none or each of its columns.
+double brute_force(const WdpProblem& p, int agent, std::vector<int>& used) {
+  if (agent == p.agents) return 0.0;
+  double best = brute_force(p, agent + 1, used);
+  for (const WdpColumn& c : p.columns) {
+    if (c.agent != agent) continue;
+    bool clash = false;
+    for (int t : c.tasks) clash = clash || used[t];
+    if (clash) continue;
+    for (int t : c.tasks) used[t] = 1;
+    best = std::max(best, c.value + brute_force(p, agent + 1, used));
+    for (int t : c.tasks) used[t] = 0;
+  }
+  return best;
+}
+
+double brute_force(const WdpProblem& p) {
+  std::vector<int> used(static_cast<std::size_t>(p.tasks), 0);
+  return brute_force(p, 0, used);
+}
+
+/// Random distinct tasks, 1..max_size of them.
+std::vector<int> random_bundle(Rng& rng, int tasks, int max_size) {
+  const int size = 1 + static_cast<int>(rng.below(static_cast<std::uint64_t>(std::min(max_size, tasks))));
+  std::vector<int> all(static_cast<std::size_t>(tasks));
+  for (int t = 0; t < tasks; ++t) all[t] = t;
+  for (int i = 0; i < size; ++i) std::swap(all[i], all[i + rng.below(static_cast<std::uint64_t>(tasks - i))]);
+  return {all.begin(), all.begin() + size};
+}
+
+/// Unstructured instance: random bundles, value R_tot - random cost (some negative).
+WdpProblem random_problem(Rng& rng, int agents, int tasks, int per_agent, int max_size) {
+  WdpProblem p{agents, tasks, {}};
+  for (int a = 0; a < agents; ++a) {
+    for (int k = 0; k < per_agent; ++k) {
+      std::vector<int> b = random_bundle(rng, tasks, max_size);
+      const double cost = rng.uniform() * 180.0 * static_cast<double>(b.size());
+      p.columns.push_back({a, b, bundle_reward(300.0, 0.7, b.size()) - cost});
+    }
+  }
+  return p;
+}
+
+/// A random one of the 3 tasks nearest to the chain's end that are not in it, or -1.
+int near_task(Rng& rng, const std::vector<double>& x, const std::vector<int>& chain) {
+  std::vector<std::pair<double, int>> near;
+  for (int t = 0; t < static_cast<int>(x.size()); ++t) {
+    if (std::find(chain.begin(), chain.end(), t) == chain.end()) near.push_back({std::abs(x[t] - x[chain.back()]), t});
+  }
+  if (near.empty()) return -1;
+  std::sort(near.begin(), near.end());
+  return near[rng.below(std::min<std::uint64_t>(3, near.size()))].second;
+}
+
+/// Agents starting together near tasks on a line: bundles are chains of nearby tasks, the
+/// cost the chain's length, so every agent wants the same few tasks (heavy overlap).
+WdpProblem clustered_problem(Rng& rng, int agents, int tasks, int per_agent) {
+  std::vector<double> x(static_cast<std::size_t>(tasks));
+  for (double& v : x) v = rng.uniform() * 400.0;
+  WdpProblem p{agents, tasks, {}};
+  for (int a = 0; a < agents; ++a) {
+    const double start = 20.0 + rng.uniform() * 10.0;
+    for (int k = 0; k < per_agent; ++k) {
+      std::vector<int> chain{static_cast<int>(rng.below(static_cast<std::uint64_t>(tasks)))};
+      double cost = std::abs(x[chain[0]] - start);
+      const int size = 1 + static_cast<int>(rng.below(5));
+      for (int next; static_cast<int>(chain.size()) < size && (next = near_task(rng, x, chain)) >= 0;) {
+        cost += std::abs(x[next] - x[chain.back()]);
+        chain.push_back(next);
+      }
+      p.columns.push_back({a, chain, bundle_reward(300.0, 0.7, chain.size()) - cost});
+    }
+  }
+  return p;
+}
+
+/// A solver name as a type, for TYPED_TEST.
+struct Cbc {
+  static constexpr const char* kName = "cbc";
+};
+struct Exact {
+  static constexpr const char* kName = "exact";
+};
+
+template <class T>
+class SolverContract : public ::testing::Test {
+ protected:
+  std::unique_ptr<WinnerSolver> solver(std::int64_t node_limit = 1000000) {
+    return make_solver(T::kName, SolverDef{node_limit});
+  }
+};
+using Solvers = ::testing::Types<Cbc, Exact>;
+TYPED_TEST_SUITE(SolverContract, Solvers);
+
+// Tasks {0,1,2}, two agents. Agent 0: {0,1} = 5 (col 0), {2} = 4 (col 1);
+// agent 1: {1,2} = 6 (col 2), {0} = 3 (col 3). Best: cols 1 and 3, objective 7
+// (greedy would stop at col 2 alone, 6).
+TYPED_TEST(SolverContract, ThreeTaskPackingKnownOptimum) {
+  const WdpProblem p{2, 3, {{0, {0, 1}, 5.0}, {0, {2}, 4.0}, {1, {1, 2}, 6.0}, {1, {0}, 3.0}}};
+  const SolveResult r = this->solver()->solve(p);
+  EXPECT_EQ(r.status, SolveStatus::Optimal);
+  EXPECT_DOUBLE_EQ(r.objective, 7.0);
+  EXPECT_EQ(r.chosen, (std::vector<int>{1, 3}));
+}
+
+TYPED_TEST(SolverContract, NameMatchesFactoryName) {
+  EXPECT_EQ(this->solver()->name(), TypeParam::kName);
+}
+
+// No columns at all, with and without agents and tasks: optimal, nothing chosen.
+TYPED_TEST(SolverContract, EmptyProblem) {
+  for (const WdpProblem& p : {WdpProblem{}, WdpProblem{3, 5, {}}}) {
+    const SolveResult r = this->solver()->solve(p);
+    EXPECT_EQ(r.status, SolveStatus::Optimal);
+    EXPECT_EQ(r.objective, 0.0);
+    EXPECT_TRUE(r.chosen.empty());
+  }
+}
+
+// Every column loses value (<= 0): the empty packing, objective 0, is optimal.
+TYPED_TEST(SolverContract, AllNonPositiveValuesGiveEmptySolution) {
+  const WdpProblem p{2, 3, {{0, {0}, -1.0}, {0, {1, 2}, -20.0}, {1, {2}, 0.0}, {1, {0, 1}, -0.5}}};
+  const SolveResult r = this->solver()->solve(p);
+  EXPECT_EQ(r.status, SolveStatus::Optimal);
+  EXPECT_EQ(r.objective, 0.0);
+  EXPECT_TRUE(r.chosen.empty());
+}
+
+// One agent, column with no task: only the agent row binds; best is the single 9.
+TYPED_TEST(SolverContract, AgentRowLimitsOneColumnPerAgent) {
+  const WdpProblem p{1, 3, {{0, {0}, 4.0}, {0, {1}, 5.0}, {0, {2}, 9.0}}};
+  const SolveResult r = this->solver()->solve(p);
+  EXPECT_EQ(r.chosen, (std::vector<int>{2}));
+  EXPECT_DOUBLE_EQ(r.objective, 9.0);
+}
+
+// Two identical best columns: the lower index wins, every time.
+TYPED_TEST(SolverContract, TiesResolveDeterministically) {
+  const WdpProblem p{2, 2, {{0, {0, 1}, 3.0}, {1, {0, 1}, 8.0}, {0, {0, 1}, 8.0}}};
+  const SolveResult a = this->solver()->solve(p);
+  const SolveResult b = this->solver()->solve(p);
+  EXPECT_DOUBLE_EQ(a.objective, 8.0);
+  EXPECT_EQ(a.chosen, b.chosen);
+  EXPECT_EQ(a.chosen.size(), 1u);
+  if (std::string(TypeParam::kName) == "exact") {
+    EXPECT_EQ(a.chosen, (std::vector<int>{1}));
+  }
+}
+
+// 150 tasks need three 64-bit words: tasks 5, 70 and 140 may only be used once.
+TYPED_TEST(SolverContract, ManyTasksBeyondOneWord) {
+  const WdpProblem p{3, 150, {{0, {5, 70}, 10.0}, {1, {70, 140}, 10.0}, {2, {140, 5}, 10.0}, {2, {149}, 1.0}}};
+  const SolveResult r = this->solver()->solve(p);
+  EXPECT_EQ(r.status, SolveStatus::Optimal);
+  EXPECT_DOUBLE_EQ(r.objective, 11.0);
+  EXPECT_TRUE(feasible(p, r.chosen));
+}
+
+TYPED_TEST(SolverContract, RejectsMalformedProblems) {
+  EXPECT_THROW(this->solver()->solve(WdpProblem{1, 2, {{1, {0}, 1.0}}}), std::invalid_argument);
+  EXPECT_THROW(this->solver()->solve(WdpProblem{1, 2, {{0, {2}, 1.0}}}), std::invalid_argument);
+  EXPECT_THROW(this->solver()->solve(WdpProblem{1, 2, {{0, {1, 1}, 1.0}}}), std::invalid_argument);
+  EXPECT_THROW(this->solver()->solve(WdpProblem{1, 2, {{0, {1}, NAN}}}), std::invalid_argument);
+}
+
+// 120 small random instances (1-4 agents, 1-8 tasks, up to 5 bids each): brute force agrees.
+TYPED_TEST(SolverContract, MatchesBruteForceOnSmallInstances) {
+  Rng rng(42);
+  auto solver = this->solver();
+  for (int i = 0; i < 120; ++i) {
+    const int agents = 1 + static_cast<int>(rng.below(4));
+    const int tasks = 1 + static_cast<int>(rng.below(8));
+    const WdpProblem p = random_problem(rng, agents, tasks, static_cast<int>(rng.below(6)), 4);
+    const SolveResult r = solver->solve(p);
+    ASSERT_EQ(r.status, SolveStatus::Optimal) << "instance " << i;
+    ASSERT_NEAR(r.objective, brute_force(p), 1e-6) << "instance " << i;
+    ASSERT_TRUE(feasible(p, r.chosen)) << "instance " << i;
+    ASSERT_NEAR(r.objective, value_of(p, r.chosen), 1e-9);
+  }
+}
+
+// With the node limit at 1 on an instance whose LP relaxation is fractional (8 agents
+// fighting over 12 tasks: LP 1711.1, optimum 1688.0), optimality cannot be proven: a
+// feasible incumbent comes back.
+TYPED_TEST(SolverContract, NodeLimitYieldsFeasibleIncumbent) {
+  Rng rng(8);
+  const WdpProblem p = clustered_problem(rng, 8, 12, 120);
+  const SolveResult limited = this->solver(1)->solve(p);
+  const SolveResult full = this->solver()->solve(p);
+  EXPECT_EQ(full.status, SolveStatus::Optimal);
+  EXPECT_NEAR(full.objective, 1688.045, 1e-3);
+  EXPECT_EQ(limited.status, SolveStatus::Feasible);
+  EXPECT_TRUE(feasible(p, limited.chosen));
+  EXPECT_GT(limited.objective, 0.0);
+  EXPECT_LE(limited.objective, full.objective + 1e-9);
+  EXPECT_NEAR(limited.objective, value_of(p, limited.chosen), 1e-9);
+}
+
+// ~200 random instances of varied sizes, including 8 agents starting together with heavily
+// overlapping bundles: CBC and the exact solver reach the same optimum, both feasibly.
+TEST(SolverAgreement, CbcAndExactReachTheSameOptimum) {
+  Rng rng(2024);
+  auto cbc = make_solver("cbc");
+  auto exact = make_solver("exact");
+  for (int i = 0; i < 200; ++i) {
+    WdpProblem p;
+    if (i % 4 == 3) {
+      p = clustered_problem(rng, 8, 10 + static_cast<int>(rng.below(20)), 20 + static_cast<int>(rng.below(100)));
+    } else {
+      const int agents = 1 + static_cast<int>(rng.below(8));
+      const int tasks = 1 + static_cast<int>(rng.below(i % 4 == 2 ? 140 : 30));
+      p = random_problem(rng, agents, tasks, static_cast<int>(rng.below(60)), 6);
+    }
+    const SolveResult a = cbc->solve(p);
+    const SolveResult b = exact->solve(p);
+    ASSERT_EQ(a.status, SolveStatus::Optimal) << "instance " << i;
+    ASSERT_EQ(b.status, SolveStatus::Optimal) << "instance " << i;
+    ASSERT_NEAR(a.objective, b.objective, 1e-6) << "instance " << i;
+    ASSERT_TRUE(feasible(p, a.chosen)) << "instance " << i;
+    ASSERT_TRUE(feasible(p, b.chosen)) << "instance " << i;
+  }
+}
+
+TEST(SolverFactory, UnknownNameListsTheKnownOnes) {
+  EXPECT_EQ(solver_names(), (std::vector<std::string>{"cbc", "exact"}));
+  try {
+    make_solver("gurobi");
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("gurobi"), std::string::npos);
+    EXPECT_NE(what.find("cbc"), std::string::npos);
+    EXPECT_NE(what.find("exact"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace mrta::alloc

@@ -1,1 +1,163 @@
-// (in progress)
+// End-to-end tests of the mrtasim binary: exit statuses, outputs and their determinism.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Output {
+  int status = -1;
+  std::string text;  // stdout and stderr together
+};
+
+Output run(const std::string& args) {
+  const std::string cmd = std::string(MRTASIM_EXE) + " " + args + " 2>&1";
+  Output out;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf{};
+  while (pipe && fgets(buf.data(), buf.size(), pipe)) out.text += buf.data();
+  const int raw = pipe ? pclose(pipe) : -1;
+  out.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return out;
+}
+
+std::string data(const std::string& name) { return std::string(MRTA_TEST_DATA_DIR) + "/" + name; }
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("mrtasim-cli-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(p);
+  return p;
+}
+
+// rooms.png: a straight run of 10 free cells along row 3 costs 10 in 11 cells.
+TEST(Cli, PlanPrintsCostAndLength) {
+  for (const char* planner : {"astar", "field"}) {
+    const Output o = run("plan " + data("rooms.png") + " 2.5 3.5 12.5 3.5 --planner " + planner);
+    EXPECT_EQ(o.status, 0) << o.text;
+    EXPECT_EQ(o.text, "cost 10\nlength 11\n");
+  }
+}
+
+// A diagonal of 5 moves costs 5 sqrt(2) = 7.0710678118654755.
+TEST(Cli, PlanDiagonal) {
+  const Output o = run("plan " + data("rooms.png") + " 2.5 2.5 7.5 7.5");
+  EXPECT_EQ(o.status, 0) << o.text;
+  EXPECT_EQ(o.text, "cost 7.0710678118654755\nlength 6\n");
+}
+
+// split.png has two sealed rooms: no path, exit 3.
+TEST(Cli, PlanUnreachableExitsThree) {
+  const Output o = run("plan " + data("split.png") + " 3.5 3.5 40.5 3.5");
+  EXPECT_EQ(o.status, 3);
+  EXPECT_EQ(o.text, "unreachable\n");
+}
+
+// Bad input exits 2 with a message: a start in a wall, off the map, a missing map file, a bad planner.
+TEST(Cli, PlanBadInputExitsTwo) {
+  const std::array<std::pair<std::string, std::string>, 4> cases{{
+      {"plan " + data("rooms.png") + " 16.5 3.5 3.5 3.5", "obstacle"},
+      {"plan " + data("rooms.png") + " 3.5 3.5 480 3.5", "off the"},
+      {"plan " + data("missing.png") + " 3.5 3.5 4.5 3.5", "missing.png"},
+      {"plan " + data("rooms.png") + " 3.5 3.5 4.5 3.5 --planner dijkstra", "astar"},
+  }};
+  for (const auto& [args, needle] : cases) {
+    const Output o = run(args);
+    EXPECT_EQ(o.status, 2) << args;
+    EXPECT_NE(o.text.find("error:"), std::string::npos) << o.text;
+    EXPECT_NE(o.text.find(needle), std::string::npos) << o.text;
+  }
+}
+
+// check prints the summary of a valid scenario and names the file and place of a bad one.
+TEST(Cli, CheckValidatesScenarios) {
+  const Output ok = run("check " + data("small.yaml"));
+  EXPECT_EQ(ok.status, 0) << ok.text;
+  EXPECT_NE(ok.text.find("48x32"), std::string::npos) << ok.text;
+  EXPECT_NE(ok.text.find("agents 2"), std::string::npos) << ok.text;
+  const Output bad = run("check " + data("small.yaml") + " --set auction.dpeth=6");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.text.find("depth"), std::string::npos) << bad.text;
+}
+
+// runs.csv has the contract columns and one row per run; every task is completed.
+TEST(Cli, RunWritesTables) {
+  const fs::path out = scratch("tables");
+  const Output o = run("run " + data("small.yaml") + " --out " + out.string() + " --quiet");
+  ASSERT_EQ(o.status, 0) << o.text;
+  std::istringstream runs(slurp(out / "runs.csv"));
+  std::string header, row;
+  std::getline(runs, header);
+  EXPECT_EQ(header.rfind("scenario,map,method,depth,run,seed,agents,tasks_total,tasks_completed,makespan_steps,"
+                         "steps_simulated,aborted,distance_travelled,rounds,bid_ms,solve_ms", 0), 0u);
+  int rows = 0;
+  while (std::getline(runs, row)) {
+    ++rows;
+    EXPECT_EQ(row.rfind("small,rooms,selective,3," + std::to_string(rows - 1) + ",", 0), 0u) << row;
+    EXPECT_NE(row.find(",12,12,"), std::string::npos) << row;  // tasks_total, tasks_completed
+  }
+  EXPECT_EQ(rows, 4);
+  const std::string rounds = slurp(out / "rounds.csv");
+  EXPECT_EQ(rounds.rfind("run,time,agent,bids,tree_ms,refine_ms,solve_ms,planner_calls,cache_hits", 0), 0u);
+  fs::remove_all(out);
+}
+
+// Same seed: byte-identical runs.csv and rounds.csv with 1 and 2 jobs (--no-timing zeroes the
+// wall-clock columns, the only ones that may differ).
+TEST(Cli, RunIsDeterministicAcrossJobs) {
+  const fs::path a = scratch("jobs1"), b = scratch("jobs2");
+  ASSERT_EQ(run("run " + data("small.yaml") + " --no-timing --quiet --jobs 1 --out " + a.string()).status, 0);
+  ASSERT_EQ(run("run " + data("small.yaml") + " --no-timing --quiet --jobs 2 --out " + b.string()).status, 0);
+  EXPECT_EQ(slurp(a / "runs.csv"), slurp(b / "runs.csv"));
+  EXPECT_EQ(slurp(a / "rounds.csv"), slurp(b / "rounds.csv"));
+  EXPECT_FALSE(slurp(a / "runs.csv").empty());
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+// --dump-rounds writes one JSON per round in the documented shape.
+TEST(Cli, DumpRoundsShape) {
+  const fs::path out = scratch("dump");
+  ASSERT_EQ(run("run " + data("small.yaml") + " --runs 1 --dump-rounds --quiet --out " + out.string()).status, 0);
+  const std::string j = slurp(out / "rounds" / "run-0" / "round-0.json");
+  for (const char* key : {"\"time\": 0", "\"params\"", "\"reward\": 300", "\"alpha\": 0.7", "\"tasks\"", "\"agents\"",
+                          "\"current_task\": null", "\"bids\"", "\"travel_cost\"", "\"penalty\"", "\"utility\"",
+                          "\"assignment\"", "\"objective\"", "\"solver\": \"exact\"", "\"status\": \"optimal\""})
+    EXPECT_NE(j.find(key), std::string::npos) << key << "\n" << j.substr(0, 400);
+  EXPECT_TRUE(fs::exists(out / "rounds" / "run-0" / "round-5.json"));
+  fs::remove_all(out);
+}
+
+// The dynamic scenario aborts at 150 and writes its snapshots per run.
+TEST(Cli, DynamicRunAbortsAndSnapshots) {
+  const fs::path out = scratch("dynamic");
+  const Output o = run("run " + data("small_dynamic.yaml") + " --quiet --out " + out.string());
+  ASSERT_EQ(o.status, 0) << o.text;
+  const std::string runs = slurp(out / "runs.csv");
+  EXPECT_NE(runs.find(",150,true,"), std::string::npos) << runs;  // steps_simulated, aborted
+  EXPECT_TRUE(fs::exists(out / "snapshots" / "run-0" / "step-0.png"));
+  EXPECT_TRUE(fs::exists(out / "snapshots" / "run-1" / "step-50.png"));
+  fs::remove_all(out);
+}
+
+// An output folder that cannot be created is a clear error, exit 2, nothing written.
+TEST(Cli, UnwritableOutputFolder) {
+  const Output o = run("run " + data("small.yaml") + " --quiet --out /proc/mrtasim-cannot-write");
+  EXPECT_EQ(o.status, 2) << o.text;
+  EXPECT_NE(o.text.find("/proc/mrtasim-cannot-write"), std::string::npos) << o.text;
+}
+
+}  // namespace

@@ -1,1 +1,156 @@
-// (in progress)
+#include "mrta/planning/distance_field.hpp"
+
+#include <bit>
+
+namespace mrta::planning {
+
+namespace {
+
+// A label packs both move counts into one word. The unreached word (all ones) sorts after
+// any real label, because real counts stay below the field's all-ones value, so the search
+// needs no "unseen" branch. Each codec orders labels by a key and buckets them by the
+// integer part of their cost.
+template <class Word, int kShift>
+struct Packing {
+  static constexpr Word kCountMask = (Word{1} << kShift) - 1;
+  static constexpr Word kUnreached = ~Word{0};
+  static constexpr Word kOrthogonal = 1;
+  static constexpr Word kDiagonal = Word{1} << kShift;
+  static std::uint64_t orthogonal(Word w) { return w & kCountMask; }
+  static std::uint64_t diagonal(Word w) { return w >> kShift; }
+  static MoveCount decode(Word w) {
+    return MoveCount{static_cast<std::uint32_t>(orthogonal(w)), static_cast<std::uint32_t>(diagonal(w))};
+  }
+  // True when one more move of each kind still leaves both counts below kCountMask.
+  static bool room(Word w) { return orthogonal(w) + 1 < kCountMask && diagonal(w) + 1 < kCountMask; }
+};
+
+// 16-bit counts, keyed in integers: key = a * 2^33 + b * round(sqrt(2) * 2^33) orders
+// a + b*sqrt(2) exactly while a, b < 2^16, because |a + b*sqrt(2)| >= 0.35/|b| for integers
+// not both 0, which beats the rounding error b/2 / 2^33; key >> 33 is the cost's integer part
+// by the same bound. Integer keys measured ~10% faster than comparing double costs.
+struct Narrow : Packing<std::uint32_t, 16> {
+  static constexpr int kFraction = 33;
+  static constexpr std::uint64_t kSqrt2 = 12148002000ull;  // round(sqrt(2) * 2^33)
+  static std::uint64_t key(std::uint32_t w) { return (orthogonal(w) << kFraction) + diagonal(w) * kSqrt2; }
+  static std::uint64_t bucket(std::uint64_t key) { return key >> kFraction; }
+};
+
+// 32-bit counts, keyed by the double cost: costs of distinct counts differ by more than
+// double rounding while costs stay below ~1e7 (the bound above against 2^-52 relative error),
+// which only a maze of many millions of cells could exceed.
+struct Wide : Packing<std::uint64_t, 32> {
+  static double key(std::uint64_t w) { return decode(w).cost(); }
+  static std::uint64_t bucket(double key) { return static_cast<std::uint64_t>(key); }
+};
+
+// Relaxes the moves out of settled cell i; false when a count would overflow the codec.
+template <class C, class Word>
+bool expand(const GridGraph& graph, std::uint32_t i, std::vector<Word>& labels, FieldScratch& s) {
+  const Word w = labels[i];
+  if (!C::room(w)) return false;
+  const Word via[2] = {w + C::kOrthogonal, w + C::kDiagonal};
+  const decltype(C::key(w)) key[2] = {C::key(via[0]), C::key(via[1])};
+  const std::uint64_t bucket[2] = {C::bucket(key[0]), C::bucket(key[1])};
+  for (unsigned mask = graph.moves(i); mask != 0; mask &= mask - 1) {
+    const int d = std::countr_zero(mask);
+    const int kind = d >> 2;  // 0 orthogonal, 1 diagonal
+    const auto n = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(i) + graph.offset(d));
+    const auto old = C::key(labels[n]);
+    if (key[kind] < old) {
+      // A cell already queued in this bucket keeps its one entry there; the unreached
+      // label's bucket is never a real one.
+      if (C::bucket(old) != bucket[kind]) s.buckets[bucket[kind] % 3].push_back(n);
+      labels[n] = via[kind];
+    }
+  }
+  return true;
+}
+
+// Dijkstra with a bucket queue of bucket width 1 (the cheapest move), in the labels
+// themselves: a cell settled in bucket k only improves cells into buckets k+1 and k+2
+// (cost + sqrt(2) < k + 3), so three buckets in a ring suffice and cells within one bucket
+// cannot improve each other (no order inside a bucket). Keys order labels exactly, so the optimum found is the unique optimal pair of
+// counts and its cost has the bits of octile_cost(). Stale queue entries are skipped when
+// popped. Returns the cells expanded, or nothing when a count overflowed the codec.
+template <class C, class Word>
+std::optional<std::uint64_t> search(const GridGraph& graph, std::uint32_t goal, std::vector<Word>& labels,
+                                    FieldScratch& s) {
+  labels.assign(graph.size(), C::kUnreached);
+  for (auto& bucket : s.buckets) bucket.clear();
+  labels[goal] = 0;
+  s.buckets[0].push_back(goal);
+  std::uint64_t expanded = 0;
+  for (std::uint64_t k = 0; !(s.buckets[0].empty() && s.buckets[1].empty() && s.buckets[2].empty()); ++k) {
+    std::vector<std::uint32_t>& bucket = s.buckets[k % 3];
+    // Index loop: expand() never appends to bucket k, but the loop stays valid if it did.
+    for (std::size_t j = 0; j < bucket.size(); ++j) {
+      const std::uint32_t i = bucket[j];
+      if (C::bucket(C::key(labels[i])) != k) continue;  // settled earlier in a lower bucket
+      if (!expand<C>(graph, i, labels, s)) return std::nullopt;
+      ++expanded;
+    }
+    bucket.clear();
+  }
+  return expanded;
+}
+
+}  // namespace
+
+DistanceField::DistanceField(const GridGraph& graph, Cell goal, FieldScratch& scratch) : goal_(goal) {
+  if (graph.map().blocked(goal)) {
+    narrow_.assign(graph.size(), Narrow::kUnreached);
+    return;
+  }
+  const std::uint32_t g = graph.index(goal);
+  if (const auto expanded = search<Narrow>(graph, g, narrow_, scratch)) {
+    expanded_ = *expanded;
+    return;
+  }
+  std::vector<std::uint32_t>().swap(narrow_);  // release the 16-bit attempt
+  expanded_ = search<Wide>(graph, g, wide_, scratch).value_or(0);
+}
+
+std::optional<MoveCount> DistanceField::moves(std::uint32_t i) const {
+  if (!wide_.empty()) {
+    if (wide_[i] == Wide::kUnreached) return std::nullopt;
+    return Wide::decode(wide_[i]);
+  }
+  if (narrow_[i] == Narrow::kUnreached) return std::nullopt;
+  return Narrow::decode(narrow_[i]);
+}
+
+// Each step goes to a neighbour whose label is exactly one move less; one exists for every
+// reached cell but the goal, because its label came from such a neighbour.
+std::vector<Cell> DistanceField::descend(const GridGraph& graph, Cell from) const {
+  std::vector<Cell> path;
+  if (graph.map().blocked(from)) return path;
+  std::uint32_t i = graph.index(from);
+  std::optional<MoveCount> m = moves(i);
+  if (!m) return path;
+  path.reserve(m->orthogonal + m->diagonal + 1);
+  path.push_back(from);
+  while (m->orthogonal + m->diagonal > 0) {
+    bool stepped = false;
+    for (unsigned mask = graph.moves(i); mask != 0 && !stepped; mask &= mask - 1) {
+      const int d = std::countr_zero(mask);
+      MoveCount want = *m;
+      --(GridGraph::diagonal(d) ? want.diagonal : want.orthogonal);
+      const auto n = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(i) + graph.offset(d));
+      if (moves(n) == want) {
+        i = n;
+        m = want;
+        stepped = true;
+      }
+    }
+    if (!stepped) return {};  // never for a consistent field
+    path.push_back(graph.cell(i));
+  }
+  return path;
+}
+
+std::size_t DistanceField::memory_bytes() const {
+  return narrow_.capacity() * sizeof(std::uint32_t) + wide_.capacity() * sizeof(std::uint64_t);
+}
+
+}  // namespace mrta::planning

@@ -1,1 +1,333 @@
-// (in progress)
+#include "mrta/sim/simulation.hpp"
+
+#include "mrta/physics/physics_world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+namespace mrta::engine {
+
+namespace {
+
+constexpr double kSpeed = 1.0;            // map units of path per step (paper: 1 px per step)
+constexpr double kArrivedTolerance = 1e-3;  // physics vs planned position, map units (float)
+constexpr int kStuckSteps = 3;            // blocked steps before a stuck agent replans
+
+std::vector<Cell> start_cells(const ScenarioDef& def) {
+  std::vector<Cell> cells;
+  for (const AgentDef& a : def.agents) cells.push_back(cell_of(a.start));
+  return cells;
+}
+
+void hash_bytes(std::uint64_t& h, const void* data, std::size_t n) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 0x100000001b3ULL;
+}
+
+}  // namespace
+
+Simulation::Simulation(const ScenarioDef& def, std::uint64_t seed, SimulationParts parts)
+    : def_(def), seed_(seed), parts_(std::move(parts)), rng_(seed),
+      pool_(*parts_.inflated, start_cells(def), def.tasks) {
+  if (parts_.bidders.size() != def_.agents.size())
+    throw std::invalid_argument("Simulation: one bidder per agent is required");
+  if (!parts_.auctioneer || !parts_.planner_factory)
+    throw std::invalid_argument("Simulation: an auctioneer and a planner factory are required");
+  physics_ = std::make_unique<physics::PhysicsWorld>(
+      *parts_.map, physics::PhysicsDef{def_.map.agent_radius, def_.map.agent_collisions});
+  for (std::size_t i = 0; i < def_.agents.size(); ++i) {
+    agents_.emplace_back(static_cast<AgentId>(i), def_.agents[i].start);
+    physics_->add_agent(def_.agents[i].start);
+  }
+  planner_ = parts_.planner_factory(parts_.inflated);
+  end_cap_ = def_.mission.max_steps.value_or(MissionDef::kSafetyCapSteps);
+  for (const Vec2& p : def_.tasks.points) pool_.add(cell_of(p), 0);
+  for (int i = 0; i < def_.tasks.initial; ++i) pool_.add_random(rng_, 0);
+  result_.seed = seed_;
+  result_.agents = static_cast<int>(agents_.size());
+}
+
+Simulation::~Simulation() = default;
+
+void Simulation::attach(const FrameRequest& request) {
+  if (started_) throw std::logic_error("Simulation::attach: attach observers before the first event");
+  frames_.push_back(request);
+}
+
+RunResult Simulation::run() {
+  while (process_next()) {
+  }
+  return result();
+}
+
+bool Simulation::process_next() {
+  if (!started_) {
+    started_ = true;
+    schedule_step_events(0);
+  }
+  if (ended_ || queue_.empty()) return false;
+  handle(queue_.pop());
+  return !ended_;
+}
+
+// Phases of one step t, in scheduling order: completions (queued by step t-1), arrival,
+// auction round (every `period` steps from t = 0), snapshot, physics step t -> t+1.
+void Simulation::schedule_step_events(std::int64_t t) {
+  if (t >= end_cap_) {
+    if (wants_frame(t)) queue_.schedule(t, EventKind::Snapshot);
+    queue_.schedule(t, EventKind::MissionAbort);
+    return;
+  }
+  if (def_.tasks.arrival) queue_.schedule(t, EventKind::TaskArrival);
+  if (t % def_.auction.period == 0) queue_.schedule(t, EventKind::AuctionRound);
+  if (wants_frame(t)) queue_.schedule(t, EventKind::Snapshot);
+  queue_.schedule(t, EventKind::PhysicsStep);
+}
+
+void Simulation::handle(const Event& e) {
+  time_ = e.time;
+  switch (e.kind) {
+    case EventKind::TaskArrival: on_arrival(); break;
+    case EventKind::AuctionRound: on_auction(); break;
+    case EventKind::Snapshot: on_snapshot(); break;
+    case EventKind::PhysicsStep: on_physics_step(); break;
+    case EventKind::TaskCompletion:
+      on_completion(static_cast<TaskId>(e.subject), static_cast<AgentId>(e.actor));
+      break;
+    case EventKind::MissionAbort: on_end(true); break;
+  }
+}
+
+void Simulation::on_arrival() {
+  const ArrivalDef& a = *def_.tasks.arrival;
+  const double draw = rng_.uniform();  // drawn every step so the stream does not depend on the pool
+  if (draw < a.probability && pool_.open_count() < a.max_open) pool_.add_random(rng_, time_);
+}
+
+void Simulation::on_auction() {
+  if (mission_done() || pool_.open_count() == 0) return;
+  RoundRecord record;
+  record.time = time_;
+  record.auctioneer = parts_.auctioneer.get();
+  record.announcement = parts_.auctioneer->announce(time_, pool_.open_tasks());
+  std::vector<AgentBids> bids;
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    AgentRound ar;
+    ar.state = agents_[i].private_state();
+    const double t0 = now_ms();
+    ar.bids = parts_.bidders[i]->bid(record.announcement, ar.state);
+    ar.bid_ms = now_ms() - t0;
+    bids.push_back(AgentBids{static_cast<AgentId>(i), ar.bids.bids});
+    bid_ms_sum_ += ar.bid_ms;
+    ++bid_calls_;
+    result_.planner_calls += ar.bids.stats.planner_calls;
+    result_.cache_hits += ar.bids.stats.cache_hits;
+    record.agents.push_back(std::move(ar));
+  }
+  const double t0 = now_ms();
+  record.outcome = parts_.auctioneer->allocate(bids);
+  record.solve_ms = now_ms() - t0;
+  solve_ms_sum_ += record.solve_ms;
+  for (const Assignment& a : record.outcome.assignments)
+    assign(agents_.at(static_cast<std::size_t>(a.agent)), a.tasks);
+  ++result_.rounds;
+  result_.solver_fallbacks += record.outcome.fallback ? 1 : 0;
+  result_.liveness_rounds += record.outcome.liveness_rule ? 1 : 0;
+  if (round_observer_) round_observer_(record);
+}
+
+void Simulation::on_snapshot() {
+  if (last_frame_ == time_) return;  // two requests for one step draw once
+  deliver_frame();
+}
+
+void Simulation::on_physics_step() {
+  if (mission_done()) {
+    on_end(false);
+    return;
+  }
+  move_agents();
+  schedule_step_events(time_ + 1);
+}
+
+void Simulation::on_completion(TaskId task, AgentId agent) {
+  if (!pool_.complete(task, agent, time_)) return;
+  agents_.at(static_cast<std::size_t>(agent)).finish_task(task);
+  const TaskInfo& info = pool_.record(task).info;
+  for (auto& b : parts_.bidders) b->forget(info);
+  planner_->release(info.cell);
+}
+
+void Simulation::on_end(bool aborted) {
+  ended_ = true;
+  result_.aborted = aborted;
+  for (const FrameRequest& f : frames_)
+    if (f.every > 0 && last_frame_ != time_) {
+      deliver_frame();
+      break;
+    }
+  queue_.clear();
+}
+
+bool Simulation::mission_done() const {
+  if (def_.tasks.arrival) return false;  // a stream never runs dry: only the step limit ends it
+  return pool_.open_count() == pool_.open_unreachable();
+}
+
+bool Simulation::wants_frame(std::int64_t t) const {
+  for (const FrameRequest& f : frames_) {
+    if (f.every > 0 && t % f.every == 0) return true;
+    if (std::find(f.times.begin(), f.times.end(), t) != f.times.end()) return true;
+  }
+  return false;
+}
+
+void Simulation::deliver_frame() {
+  const WorldSnapshot snap = snapshot();
+  for (const FrameRequest& f : frames_) {
+    const bool listed = std::find(f.times.begin(), f.times.end(), time_) != f.times.end();
+    const bool periodic = f.every > 0 && (time_ % f.every == 0 || ended_);
+    if (f.sink && (listed || periodic)) f.sink->on_frame(snap);
+  }
+  last_frame_ = time_;
+}
+
+void Simulation::assign(AgentMotion& agent, const std::vector<TaskId>& bundle) {
+  if (bundle == agent.bundle()) return;  // same bundle: keep the path being followed
+  if (bundle.empty()) {
+    agent.clear_plan();
+    return;
+  }
+  std::vector<Waypoint> path = route(agent, bundle, *planner_);
+  if (path.empty()) {
+    agent.clear_plan();
+    return;
+  }
+  agent.set_plan(bundle, std::move(path));
+}
+
+// The executed path: the straight step to the start cell's centre, then the grid path
+// through the bundle's task cells in order; each task's cell centre is a marked waypoint.
+std::vector<Waypoint> Simulation::route(const AgentMotion& agent, const std::vector<TaskId>& bundle,
+                                        TravelCost& planner) const {
+  std::vector<Waypoint> path;
+  Cell from = agent.start_cell();
+  if (agent.start_offset() > 0.0) path.push_back({centre_of(from), -1});
+  for (TaskId id : bundle) {
+    const Cell goal = pool_.record(id).info.cell;
+    const PlanResult r = planner.plan(from, goal);
+    if (!r.ok()) return {};
+    for (std::size_t k = 1; k < r.path.size(); ++k) path.push_back({centre_of(r.path[k]), -1});
+    if (r.path.size() <= 1) path.push_back({centre_of(goal), id});
+    path.back().task = id;
+    from = goal;
+  }
+  return path;
+}
+
+void Simulation::move_agents() {
+  std::vector<std::optional<StepPlan>> steps(agents_.size());
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    AgentMotion& a = agents_[i];
+    if (a.hold_steps() > 0 || a.idle()) {
+      a.tick_hold();
+      physics_->set_velocity(static_cast<int>(i), Vec2::Zero());
+      continue;
+    }
+    steps[i] = a.plan_step(kSpeed);
+    physics_->set_velocity(static_cast<int>(i), steps[i]->target - a.position());
+  }
+  physics_->step();
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    AgentMotion& a = agents_[i];
+    const Vec2 actual = physics_->position(static_cast<int>(i));
+    if (!steps[i]) {
+      if (distance(actual, a.position()) > kArrivedTolerance) a.blocked_at(actual);
+      else physics_->set_position(static_cast<int>(i), a.position());
+      continue;
+    }
+    if (distance(actual, steps[i]->target) <= kArrivedTolerance) {
+      a.commit(*steps[i]);
+      physics_->set_position(static_cast<int>(i), steps[i]->target);  // drop float drift
+      for (TaskId t : steps[i]->tasks) queue_.schedule(time_ + 1, EventKind::TaskCompletion, t, a.id());
+    } else {
+      a.blocked_at(actual);
+      if (a.stuck_steps() >= kStuckSteps) resolve_stuck(a);
+    }
+  }
+}
+
+// A blocked agent (agent collisions on) replans its bundle around the other agents' bodies;
+// if no such path exists it yields: it holds still for a few seeded-random steps.
+void Simulation::resolve_stuck(AgentMotion& agent) {
+  auto blocked = std::make_shared<GridMap>(*parts_.inflated);
+  const double clearance = 2.0 * def_.map.agent_radius + 1.0;
+  const int reach = static_cast<int>(std::ceil(clearance));
+  for (const AgentMotion& other : agents_) {
+    if (other.id() == agent.id()) continue;
+    const Cell c = cell_of(other.position());
+    for (int dy = -reach; dy <= reach; ++dy)
+      for (int dx = -reach; dx <= reach; ++dx) {
+        const Cell n{c.x + dx, c.y + dy};
+        if (blocked->in_bounds(n) && distance(centre_of(n), other.position()) < clearance)
+          blocked->set_blocked(n, true);
+      }
+  }
+  blocked->set_blocked(agent.start_cell(), false);
+  auto detour_planner = parts_.planner_factory(blocked);
+  std::vector<Waypoint> path = route(agent, agent.bundle(), *detour_planner);
+  ++result_.replans;
+  if (!path.empty()) {
+    agent.set_plan(agent.bundle(), std::move(path));
+  } else {
+    agent.hold(1 + static_cast<int>(rng_.below(4)));
+  }
+}
+
+WorldSnapshot Simulation::snapshot() const {
+  WorldSnapshot s;
+  s.time = time_;
+  s.map = parts_.map.get();
+  s.open_tasks = pool_.open_tasks();
+  s.completed_tasks = pool_.completed_tasks();
+  for (const AgentMotion& a : agents_)
+    s.agents.push_back(AgentView{a.id(), a.position(), def_.map.agent_radius, a.remaining_path()});
+  return s;
+}
+
+RunResult Simulation::result() const {
+  RunResult r = result_;
+  r.tasks_total = static_cast<int>(pool_.records().size());
+  r.tasks_completed = pool_.completed_count();
+  r.tasks_unreachable = pool_.open_unreachable();
+  r.steps_simulated = time_;
+  r.distance_travelled = 0.0;
+  for (const AgentMotion& a : agents_) r.distance_travelled += a.travelled();
+  r.bid_ms = bid_calls_ > 0 ? bid_ms_sum_ / static_cast<double>(bid_calls_) : 0.0;
+  r.solve_ms = r.rounds > 0 ? solve_ms_sum_ / r.rounds : 0.0;
+  r.makespan.reset();
+  if (pool_.open_count() == pool_.open_unreachable() && !pool_.records().empty()) {
+    std::int64_t last = 0;
+    for (const TaskRecord& t : pool_.records())
+      if (t.completed) last = std::max(last, *t.completed);
+    r.makespan = last;
+  }
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (const AgentMotion& a : agents_) {
+    const double xy[2] = {a.position().x(), a.position().y()};
+    hash_bytes(h, xy, sizeof xy);
+  }
+  for (const TaskRecord& t : pool_.records()) {
+    const std::int64_t c = t.completed.value_or(-1);
+    hash_bytes(h, &c, sizeof c);
+    hash_bytes(h, &t.info.cell, sizeof t.info.cell);
+  }
+  r.state_hash = h;
+  return r;
+}
+
+double Simulation::now_ms() const { return parts_.clock ? parts_.clock->now_ms() : 0.0; }
+
+}  // namespace mrta::engine

@@ -34,7 +34,8 @@ void write_file_atomic(const std::string& path, const std::string& text);
 /// concurrent or killed writers never leave a torn row. Creates the file if needed.
 void append_line(const std::string& path, const std::string& line);
 
-/// Creates a directory and its parents; throws mrta::InputError naming it when it cannot.
+/// Creates a directory and its parents ("" means the current folder: nothing to do); throws
+/// mrta::InputError naming it when it cannot be created or written.
 void make_dirs(const std::string& path);
 
 }  // namespace mrta::io

@@ -1,0 +1,68 @@
+#pragma once
+// The candidate tree of one agent for one round (paper, "Candidate Tree Generation"): a
+// depth-limited, variable-width beam search over task orders by Euclidean distance.
+#include "mrta/core/geometry.hpp"
+#include "mrta/core/task.hpp"
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace mrta::alloc {
+
+/// One node of the tree; the candidate bundle is the tasks on the way from the root to it.
+struct TreeNode {
+  std::int32_t parent = -1;  ///< index of the parent node, -1 for the root
+  std::int32_t task = -1;    ///< index into the announced tasks, -1 for the root
+  std::int32_t first = -1;   ///< task index of the bundle's first task, -1 for the root
+  std::int32_t depth = 0;    ///< bundle size; 0 for the root
+  double edge_euclid = 0.0;  ///< Euclidean length of the segment into this node, map units
+  double euclid = 0.0;       ///< Euclidean estimate of the whole bundle, map units
+};
+
+/// Each task's other tasks by increasing Euclidean distance (ties by task id), kept to a
+/// prefix long enough for the tree: per round, so that expanding a node never sorts.
+class NeighbourTable {
+ public:
+  /// Rebuilds the table for `tasks`, keeping the `keep` nearest neighbours of each task.
+  void build(const std::vector<TaskInfo>& tasks, std::size_t keep);
+  /// The kept neighbours of task index `i` as (task index, distance), nearest first.
+  const std::pair<std::int32_t, double>* begin(std::size_t i) const { return &entries_[i * keep_]; }
+  /// One past the last kept neighbour of task index `i`.
+  const std::pair<std::int32_t, double>* end(std::size_t i) const { return begin(i) + keep_; }
+
+ private:
+  std::size_t keep_ = 0;
+  std::vector<std::pair<std::int32_t, double>> entries_;  ///< row i: neighbours of task i
+  std::vector<std::pair<std::int32_t, double>> scratch_;
+};
+
+/// The rooted tree of candidate bundles, nodes in a flat array (node 0 is the root, parents
+/// come before their children, depth-first order).
+class CandidateTree {
+ public:
+  /// Builds the tree from the agent at `root` over the open `tasks`: a node at depth D
+  /// (1-based) gets the widths[D-1] tasks nearest to its own task (the root: to `root`) that
+  /// are not yet in its bundle; expansion stops at `depth`. Needs widths.size() >= depth.
+  void build(const std::vector<TaskInfo>& tasks, const Vec2& root, const std::vector<int>& widths, int depth);
+  /// All nodes, the root first.
+  const std::vector<TreeNode>& nodes() const { return nodes_; }
+  /// Number of candidate bundles (every node but the root).
+  std::size_t candidates() const { return nodes_.empty() ? 0 : nodes_.size() - 1; }
+  /// Depth the tree was built to (the deepest bundle size).
+  int depth() const { return depth_; }
+  /// Task indices of a node's bundle, in execution order.
+  std::vector<std::int32_t> bundle(std::int32_t node) const;
+
+ private:
+  void expand(std::int32_t node);
+
+  std::vector<TreeNode> nodes_;
+  NeighbourTable neighbours_;
+  std::vector<std::pair<std::int32_t, double>> root_list_;  ///< tasks by distance to the root
+  std::vector<std::uint8_t> in_bundle_;                     ///< membership of the current path
+  std::vector<int> widths_;
+  int depth_ = 0;
+};
+
+}  // namespace mrta::alloc

@@ -1,0 +1,67 @@
+#pragma once
+// Best-first refinement of candidate bundles (paper, "Bundle Cost Estimation"): rank every
+// tree node by an upper bound on its utility and plan only the segments of the bundles that
+// reach the top of the queue.
+#include "mrta/alloc/candidate_tree.hpp"
+#include "mrta/alloc/segment_cache.hpp"
+#include "mrta/core/scenario_def.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace mrta::alloc {
+
+/// R_tot = R_t (1 - alpha^size) / (1 - alpha), the diminishing bundle reward (paper, eq. 2),
+/// computed on the agent's side.
+double total_reward(double reward, double alpha, std::size_t size);
+
+/// A bundle whose every segment has a true cost.
+struct RefinedBundle {
+  std::int32_t node = 0;     ///< tree node of the bundle
+  double travel_cost = 0.0;  ///< true path cost from the agent through the tasks in order
+  double penalty = 0.0;      ///< switching penalty of its first task
+  double utility = 0.0;      ///< R_tot - travel_cost - penalty
+};
+
+/// Reusable refinement state of one agent (buffers are kept between rounds).
+class Refinement {
+ public:
+  /// The def.bundles tree bundles of highest true utility, best first (ties by node index).
+  /// Bundles with an unreachable segment are dropped. Segments come from `cache`, which
+  /// must have begun the round for `self`.
+  const std::vector<RefinedBundle>& run(const CandidateTree& tree, const std::vector<TaskInfo>& tasks,
+                                        const AgentState& self, const AuctionDef& def, SegmentCache& cache);
+
+ private:
+  /// Current score of a node and the segment to price next, if any.
+  struct Score {
+    double value = 0.0;        ///< estimated utility (an upper bound on the true one)
+    double travel = 0.0;       ///< estimated travel cost
+    std::int32_t unknown = -1;  ///< node whose incoming segment is unknown, -1 when all known
+    bool unreachable = false;
+  };
+  /// One queue entry: a node with the score it was pushed with.
+  struct Entry {
+    double score = 0.0;
+    std::int32_t node = 0;
+  };
+
+  void prepare(const CandidateTree& tree, const std::vector<TaskInfo>& tasks, const AgentState& self,
+               const AuctionDef& def, SegmentCache& cache);
+  void load_known(const std::vector<TreeNode>& nodes, std::int32_t node, const std::vector<TaskInfo>& tasks,
+                  SegmentCache& cache);
+  Score score(const std::vector<TreeNode>& nodes, std::int32_t node);
+  void price(const std::vector<TreeNode>& nodes, std::int32_t node, const std::vector<TaskInfo>& tasks,
+             SegmentCache& cache);
+  double& segment(const std::vector<TreeNode>& nodes, std::int32_t node);
+
+  std::size_t task_count_ = 0;
+  std::vector<double> segments_;  ///< (tasks + 1) x tasks, row `tasks` is the agent; < 0 or NaN unknown
+  std::vector<double> reward_;    ///< R_tot by bundle size
+  std::vector<double> penalty_;   ///< switching penalty by first task index
+  std::vector<std::int32_t> path_;
+  std::vector<Entry> queue_;
+  std::vector<RefinedBundle> out_;
+};
+
+}  // namespace mrta::alloc

@@ -1,0 +1,56 @@
+#pragma once
+// The agent's lookup table of path segments (paper, "Bundle Cost Estimation"): the cost
+// between two task locations does not depend on the bundle, so it is planned once.
+#include "mrta/core/bidder.hpp"
+#include "mrta/core/travel_cost.hpp"
+
+#include <cstdint>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+namespace mrta::alloc {
+
+/// True segment costs of one agent. Task-to-task costs are kept across bundles and rounds
+/// (the map is static) until a task is forgotten; agent-to-task costs last one round.
+class SegmentCache {
+ public:
+  /// Prices segments with `cost_model`, which must outlive the cache.
+  explicit SegmentCache(TravelCost& cost_model) : cost_model_(cost_model) {}
+
+  /// Starts a round from the agent's state: drops the agent-to-task costs.
+  void begin_round(const AgentState& self);
+  /// Travel from the agent to a task: start_offset + cost(start, task cell).
+  CostResult from_agent(const TaskInfo& task);
+  /// Travel from one task's cell to another's.
+  CostResult between(const TaskInfo& from, const TaskInfo& to);
+  /// The stored cost from one task's cell to another's, if any; never plans.
+  std::optional<CostResult> find_between(const TaskInfo& from, const TaskInfo& to);
+  /// Drops every segment that touches a task that left the pool, and releases its cell in
+  /// the cost model.
+  void forget(const TaskInfo& task);
+
+  /// Segments priced by a TravelCost query since construction.
+  std::int64_t planner_calls() const { return planner_calls_; }
+  /// Segments served from the cache since construction.
+  std::int64_t cache_hits() const { return cache_hits_; }
+  /// Task-to-task segments currently stored.
+  std::size_t stored_segments() const { return pairs_.size(); }
+  /// The cost model behind the cache.
+  TravelCost& cost_model() { return cost_model_; }
+
+ private:
+  static std::uint64_t key(TaskId from, TaskId to);
+  void link(TaskId a, TaskId b);
+
+  TravelCost& cost_model_;
+  Cell start_;
+  double start_offset_ = 0.0;
+  std::unordered_map<TaskId, CostResult> agent_round_;
+  std::unordered_map<std::uint64_t, CostResult> pairs_;
+  std::unordered_map<TaskId, std::vector<TaskId>> partners_;  ///< tasks sharing a stored segment
+  std::int64_t planner_calls_ = 0;
+  std::int64_t cache_hits_ = 0;
+};
+
+}  // namespace mrta::alloc

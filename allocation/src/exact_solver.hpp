@@ -1,0 +1,22 @@
+#pragma once
+// The specialised exact winner solver ("exact"): branch and bound over agents for the
+// set-packing program of the paper (eq. 1 with R_tot, "Centralized Optimization").
+#include "mrta/alloc/winner_solver.hpp"
+
+namespace mrta::alloc {
+
+/// Depth-first branch and bound: each agent in turn takes one of its columns that fits the
+/// tasks used so far, or none. The bound prices tasks with Lagrange multipliers of the task
+/// rows, so that remaining agents competing for the same tasks are not all counted in full.
+class ExactSolver : public WinnerSolver {
+ public:
+  /// A solver with the given node limit.
+  explicit ExactSolver(const SolverDef& def) : def_(def) {}
+  SolveResult solve(const WdpProblem& problem) override;
+  std::string name() const override { return "exact"; }
+
+ private:
+  SolverDef def_;
+};
+
+}  // namespace mrta::alloc

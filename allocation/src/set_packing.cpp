@@ -1,0 +1,97 @@
+#include "set_packing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace mrta::alloc {
+
+namespace {
+
+void check_column(const WdpProblem& problem, const WdpColumn& column, std::size_t index) {
+  const std::string where = "winner determination: column " + std::to_string(index);
+  if (column.agent < 0 || column.agent >= problem.agents) {
+    throw std::invalid_argument(where + " names agent " + std::to_string(column.agent) +
+                                " of " + std::to_string(problem.agents));
+  }
+  if (!std::isfinite(column.value)) throw std::invalid_argument(where + " has a non-finite value");
+  std::vector<int> sorted = column.tasks;
+  std::sort(sorted.begin(), sorted.end());
+  if (!sorted.empty() && (sorted.front() < 0 || sorted.back() >= problem.tasks)) {
+    throw std::invalid_argument(where + " names a task outside 0.." + std::to_string(problem.tasks - 1));
+  }
+  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) {
+    throw std::invalid_argument(where + " repeats a task");
+  }
+}
+
+}  // namespace
+
+void check_problem(const WdpProblem& problem) {
+  if (problem.agents < 0 || problem.tasks < 0) {
+    throw std::invalid_argument("winner determination: negative agent or task count");
+  }
+  for (std::size_t j = 0; j < problem.columns.size(); ++j) check_column(problem, problem.columns[j], j);
+}
+
+std::vector<int> positive_columns(const WdpProblem& problem) {
+  std::vector<int> out;
+  for (std::size_t j = 0; j < problem.columns.size(); ++j) {
+    if (problem.columns[j].value > 0.0) out.push_back(static_cast<int>(j));
+  }
+  return out;
+}
+
+PackingState::PackingState(int agents, int tasks)
+    : tasks_(static_cast<std::size_t>(task_words(tasks)), 0), agents_(static_cast<std::size_t>(agents), 0) {}
+
+bool PackingState::fits(int agent, std::span<const int> tasks) const {
+  if (agents_[static_cast<std::size_t>(agent)]) return false;
+  for (int t : tasks) {
+    if (tasks_[static_cast<std::size_t>(t / 64)] & (std::uint64_t{1} << (t % 64))) return false;
+  }
+  return true;
+}
+
+void PackingState::take(int agent, std::span<const int> tasks) {
+  agents_[static_cast<std::size_t>(agent)] = 1;
+  for (int t : tasks) tasks_[static_cast<std::size_t>(t / 64)] |= std::uint64_t{1} << (t % 64);
+}
+
+std::vector<int> greedy_packing(const WdpProblem& problem, std::vector<int> candidates) {
+  std::stable_sort(candidates.begin(), candidates.end(), [&](int a, int b) {
+    return problem.columns[static_cast<std::size_t>(a)].value >
+           problem.columns[static_cast<std::size_t>(b)].value;
+  });
+  PackingState state(problem);
+  std::vector<int> chosen;
+  for (int j : candidates) {
+    const WdpColumn& column = problem.columns[static_cast<std::size_t>(j)];
+    if (!state.fits(column)) continue;
+    state.take(column);
+    chosen.push_back(j);
+  }
+  std::sort(chosen.begin(), chosen.end());
+  return chosen;
+}
+
+bool is_packing(const WdpProblem& problem, const std::vector<int>& chosen) {
+  PackingState state(problem);
+  for (int j : chosen) {
+    if (j < 0 || j >= static_cast<int>(problem.columns.size())) return false;
+    const WdpColumn& column = problem.columns[static_cast<std::size_t>(j)];
+    if (!state.fits(column)) return false;
+    state.take(column);
+  }
+  // A repeated column index with no tasks would pass the task test; the agent test catches it.
+  return true;
+}
+
+double packing_value(const WdpProblem& problem, const std::vector<int>& chosen) {
+  double sum = 0.0;
+  for (int j : chosen) sum += problem.columns[static_cast<std::size_t>(j)].value;
+  return sum;
+}
+
+}  // namespace mrta::alloc

@@ -1,0 +1,110 @@
+#include "results_writer.hpp"
+
+#include "mrta/io/json_writer.hpp"
+#include "mrta/io/text_format.hpp"
+
+#include <filesystem>
+#include <sstream>
+
+namespace mrta::app {
+
+namespace {
+
+std::string ms(double v, bool timing) { return timing ? io::format_number(v) : "0"; }
+
+}  // namespace
+
+std::string map_stem(const ScenarioDef& def) { return std::filesystem::path(def.map.image).stem().string(); }
+
+std::string runs_csv_header() {
+  return "scenario,map,method,depth,run,seed,agents,tasks_total,tasks_completed,makespan_steps,"
+         "steps_simulated,aborted,distance_travelled,rounds,bid_ms,solve_ms,tasks_unreachable,"
+         "planner_calls,cache_hits,solver_fallbacks,liveness_rounds,replans,state_hash\n";
+}
+
+std::string runs_csv_row(const ScenarioDef& def, int run, const engine::RunResult& r, bool timing) {
+  const bool selective = def.auction.method == "selective";
+  std::ostringstream hash;
+  hash << std::hex << r.state_hash;
+  return io::csv_row({
+      io::csv_field(def.name), io::csv_field(map_stem(def)), def.auction.method,
+      selective ? std::to_string(def.auction.depth) : std::string(), std::to_string(run), std::to_string(r.seed),
+      std::to_string(r.agents), std::to_string(r.tasks_total), std::to_string(r.tasks_completed),
+      r.makespan ? std::to_string(*r.makespan) : std::string(), std::to_string(r.steps_simulated),
+      r.aborted ? "true" : "false", io::format_number(r.distance_travelled), std::to_string(r.rounds),
+      ms(r.bid_ms, timing), ms(r.solve_ms, timing), std::to_string(r.tasks_unreachable),
+      std::to_string(r.planner_calls), std::to_string(r.cache_hits), std::to_string(r.solver_fallbacks),
+      std::to_string(r.liveness_rounds), std::to_string(r.replans), hash.str(),
+  });
+}
+
+std::string rounds_csv_header() {
+  return "run,time,agent,bids,tree_ms,refine_ms,solve_ms,planner_calls,cache_hits,expanded_cells,"
+         "tree_nodes,bid_ms,assigned_tasks,objective,status,solver\n";
+}
+
+std::string rounds_csv_rows(int run, const engine::RoundRecord& round, bool timing) {
+  std::string out;
+  for (std::size_t i = 0; i < round.agents.size(); ++i) {
+    const engine::AgentRound& a = round.agents[i];
+    std::size_t assigned = 0;
+    for (const Assignment& as : round.outcome.assignments)
+      if (as.agent == a.state.id) assigned = as.tasks.size();
+    const BidStats& s = a.bids.stats;
+    out += io::csv_row({
+        std::to_string(run), std::to_string(round.time), std::to_string(a.state.id),
+        std::to_string(a.bids.bids.size()), ms(s.tree_ms, timing), ms(s.refine_ms, timing),
+        ms(round.solve_ms, timing), std::to_string(s.planner_calls), std::to_string(s.cache_hits),
+        std::to_string(s.expanded_cells), std::to_string(s.tree_nodes), ms(a.bid_ms, timing),
+        std::to_string(assigned), io::format_number(round.outcome.objective), to_string(round.outcome.status),
+        round.outcome.solver,
+    });
+  }
+  return out;
+}
+
+std::string round_json(const ScenarioDef& def, const engine::RoundRecord& round) {
+  std::ostringstream out;
+  io::JsonWriter j(out, 1);
+  j.begin_object().key("time").value(static_cast<std::int64_t>(round.time));
+  j.key("params").begin_object().key("reward").value(def.auction.reward).key("alpha").value(def.auction.alpha).end_object();
+  j.key("tasks").begin_array();
+  for (const TaskInfo& t : round.announcement.tasks)
+    j.begin_object().key("id").value(t.id).key("x").value(t.position.x()).key("y").value(t.position.y()).end_object();
+  j.end_array().key("agents").begin_array();
+  for (const engine::AgentRound& a : round.agents) {
+    j.begin_object().key("id").value(a.state.id).key("x").value(a.state.position.x()).key("y").value(a.state.position.y());
+    j.key("current_task");
+    if (a.state.current_target) j.value(*a.state.current_target);
+    else j.null();
+    j.end_object();
+  }
+  j.end_array().key("bids").begin_array();
+  std::vector<int> first_bid;  // global index of each agent's first bid
+  int index = 0;
+  for (const engine::AgentRound& a : round.agents) {
+    first_bid.push_back(index);
+    for (std::size_t b = 0; b < a.bids.bids.size(); ++b, ++index) {
+      const Bid& bid = a.bids.bids[b];
+      const BidDetail& d = a.bids.details[b];
+      const double reward = round.auctioneer ? round.auctioneer->bundle_reward(bid.tasks.size()) : 0.0;
+      j.begin_object().key("agent").value(a.state.id).key("tasks").begin_array();
+      for (TaskId t : bid.tasks) j.value(t);
+      j.end_array().key("travel_cost").value(d.travel_cost).key("penalty").value(d.penalty);
+      j.key("reward").value(reward).key("utility").value(reward - d.travel_cost - d.penalty).end_object();
+    }
+  }
+  j.end_array().key("assignment").begin_array();
+  for (const Assignment& as : round.outcome.assignments) {
+    if (as.bid < 0) continue;
+    for (std::size_t i = 0; i < round.agents.size(); ++i)
+      if (round.agents[i].state.id == as.agent)
+        j.begin_object().key("agent").value(as.agent).key("bid").value(first_bid[i] + as.bid).end_object();
+  }
+  j.end_array().key("objective").value(round.outcome.objective).key("solver").value(round.outcome.solver);
+  j.key("status").value(to_string(round.outcome.status)).end_object();
+  out << "\n";
+  return out.str();
+}
+
+}  // namespace mrta::app

@@ -1,0 +1,119 @@
+#include "runner.hpp"
+
+#include "mrta/io/atomic_file.hpp"
+#include "mrta/render/frame_sinks.hpp"
+#include "results_writer.hpp"
+#include "wiring.hpp"
+
+#include <atomic>
+#include <exception>
+#include <filesystem>
+#include <iostream>
+#include <mutex>
+#include <thread>
+
+namespace mrta::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunOutput {
+  engine::RunResult result;
+  std::string rounds;
+};
+
+// Frame sinks of one run; created only when something is rendered, so a run without
+// rendering never creates a GL context.
+struct RunSinks {
+  std::unique_ptr<render::SnapshotSink> snapshots;
+  std::unique_ptr<render::VideoSink> video;
+};
+
+RunSinks attach_sinks(engine::Simulation& sim, const ScenarioDef& def, const GridMap& map,
+                      const RunRequest& req, int run) {
+  RunSinks sinks;
+  const render::RenderStyle style{def.render.scale, def.render.step_counter};
+  if (req.snapshots && !def.render.snapshots.empty()) {
+    const std::string dir = (fs::path(req.out) / "snapshots" / ("run-" + std::to_string(run))).string();
+    io::make_dirs(dir);
+    sinks.snapshots = std::make_unique<render::SnapshotSink>(dir, map.width(), map.height(), style);
+    sim.attach({sinks.snapshots.get(), def.render.snapshots, 0});
+  }
+  if (req.video && def.render.video && run == req.first_run) {
+    io::make_dirs(fs::path(req.video_path).parent_path().string());
+    sinks.video = std::make_unique<render::VideoSink>(req.video_path, map.width(), map.height(), style, def.render.fps);
+    sim.attach({sinks.video.get(), {}, def.render.every});
+  }
+  return sinks;
+}
+
+RunOutput run_one(const io::Scenario& scenario, const SharedMaps& maps, const RunRequest& req, int run) {
+  const ScenarioDef& def = scenario.def;
+  SteadyClock clock(req.timing);
+  auto sim = make_simulation(def, maps, run_seed(def.seed, static_cast<std::uint64_t>(run)), &clock);
+  RunSinks sinks = attach_sinks(*sim, def, scenario.map, req, run);
+  RunOutput out;
+  const std::string dump_dir = (fs::path(req.out) / "rounds" / ("run-" + std::to_string(run))).string();
+  if (req.dump_rounds) io::make_dirs(dump_dir);
+  sim->on_round([&](const engine::RoundRecord& round) {
+    out.rounds += rounds_csv_rows(run, round, req.timing);
+    if (req.dump_rounds)
+      io::write_file_atomic(dump_dir + "/round-" + std::to_string(round.time) + ".json", round_json(def, round));
+  });
+  out.result = sim->run();
+  if (sinks.video) sinks.video->finish();
+  return out;
+}
+
+void write_tables(const ScenarioDef& def, const RunRequest& req, const std::vector<RunOutput>& outputs) {
+  io::AtomicFile runs((fs::path(req.out) / "runs.csv").string());
+  io::AtomicFile rounds((fs::path(req.out) / "rounds.csv").string());
+  runs.stream() << runs_csv_header();
+  rounds.stream() << rounds_csv_header();
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    runs.stream() << runs_csv_row(def, req.first_run + static_cast<int>(i), outputs[i].result, req.timing);
+    rounds.stream() << outputs[i].rounds;
+  }
+  runs.commit();
+  rounds.commit();
+}
+
+}  // namespace
+
+int run_scenario(const io::Scenario& scenario, const RunRequest& req) {
+  io::make_dirs(req.out);
+  const SharedMaps maps = share_maps(scenario);
+  std::vector<RunOutput> outputs(static_cast<std::size_t>(req.runs));
+  std::atomic<int> next{0};
+  std::atomic<int> done{0};
+  std::mutex report;
+  std::exception_ptr failure;
+  auto worker = [&] {
+    for (int i = next++; i < req.runs; i = next++) {
+      try {
+        outputs[static_cast<std::size_t>(i)] = run_one(scenario, maps, req, req.first_run + i);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(report);
+        if (!failure) failure = std::current_exception();
+        next = req.runs;
+        return;
+      }
+      const int finished = ++done;
+      if (!req.quiet && req.runs > 1) {
+        std::lock_guard<std::mutex> lock(report);
+        std::cerr << "run " << finished << "/" << req.runs << " done\n";
+      }
+    }
+  };
+  const int threads = std::max(1, std::min(req.jobs, req.runs));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  if (req.tables) write_tables(scenario.def, req, outputs);
+  return 0;
+}
+
+}  // namespace mrta::app

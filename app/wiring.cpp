@@ -1,0 +1,39 @@
+#include "wiring.hpp"
+
+#include "mrta/alloc/bidder_factory.hpp"
+#include "mrta/alloc/coordinator.hpp"
+#include "mrta/alloc/winner_solver.hpp"
+#include "mrta/planning/travel_cost_factory.hpp"
+
+namespace mrta::app {
+
+double SteadyClock::now_ms() {
+  if (!enabled_) return 0.0;
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - origin_).count();
+}
+
+SharedMaps share_maps(const io::Scenario& scenario) {
+  SharedMaps m;
+  m.map = std::make_shared<const GridMap>(scenario.map);
+  m.inflated = std::make_shared<const GridMap>(inflate(scenario.map, scenario.def.map.agent_radius));
+  return m;
+}
+
+std::unique_ptr<engine::Simulation> make_simulation(const ScenarioDef& def, const SharedMaps& maps,
+                                                    std::uint64_t seed, StageClock* clock) {
+  engine::SimulationParts parts;
+  parts.map = maps.map;
+  parts.inflated = maps.inflated;
+  for (std::size_t i = 0; i < def.agents.size(); ++i)
+    parts.bidders.push_back(alloc::make_bidder(def.auction.method, def.auction,
+                                               planning::make_travel_cost(def.auction.planner, maps.inflated),
+                                               clock));
+  parts.auctioneer = std::make_unique<alloc::Coordinator>(def.auction, alloc::make_solver(def.auction.solver));
+  parts.planner_factory = [](std::shared_ptr<const GridMap> map) {
+    return planning::make_travel_cost("field", std::move(map));
+  };
+  parts.clock = clock;
+  return std::make_unique<engine::Simulation>(def, seed, std::move(parts));
+}
+
+}  // namespace mrta::app

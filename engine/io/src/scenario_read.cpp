@@ -1,0 +1,186 @@
+#include "scenario_read.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+namespace mrta::io {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr std::int64_t kMaxSteps = 10'000'000;  // mission.max_steps and snapshot steps
+
+// A section of `parent`: a map, or absent / null (all defaults). Anything else is an error.
+Section section(const Section& parent, const char* key) {
+  const YAML::Node node = parent.at(key);
+  if (node.IsDefined() && !node.IsMap() && !node.IsNull())
+    parent.reporter().fail(node, parent.path(key) + " must be a map of keys, got " + describe(node));
+  return Section(parent.reporter(), node.IsDefined() ? node : YAML::Node(), parent.path(key));
+}
+
+// The section's node, required; a missing key is reported at the parent's position.
+YAML::Node required(const Section& parent, const char* key, const std::string& hint) {
+  if (!parent.has(key)) parent.reporter().fail(parent.node(), "missing required key '" + parent.path(key) + "'" + hint);
+  return parent.at(key);
+}
+
+Vec2 read_point(const Reporter& rep, const YAML::Node& node, const std::string& what) {
+  if (!node.IsSequence() || node.size() != 2) rep.fail(node, what + " must be an [x, y] pair, got " + describe(node));
+  const double x = read_real(rep, node[0], what + ".x", RealRange{});  // x first: errors in reading order
+  const double y = read_real(rep, node[1], what + ".y", RealRange{});
+  return Vec2(x, y);
+}
+
+// Output folders are named after the scenario: keep names to one safe path component.
+bool safe_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.'; }
+
+bool safe_name(const std::string& s) {
+  if (s.empty() || s == "." || s == ".." || s.size() > 128) return false;
+  return std::all_of(s.begin(), s.end(), safe_char);
+}
+
+std::string default_name(const std::string& source) {
+  std::string stem = std::filesystem::path(source).stem().string();
+  for (char& c : stem)
+    if (!safe_char(c)) c = '_';
+  return safe_name(stem) ? stem : std::string("scenario");
+}
+
+void read_top(const Section& top, const std::string& source, ScenarioDef& def) {
+  def.source = source;
+  def.name = default_name(source);
+  if (top.has("name")) {
+    def.name = read_string(top.reporter(), top.at("name"), "name");
+    if (!safe_name(def.name))
+      top.reporter().fail(top.at("name"), "name must be 1..128 characters of A-Z a-z 0-9 - _ . (it names output "
+                                           "folders), got '" + def.name + "'");
+  }
+  if (top.has("seed")) def.seed = read_u64(top.reporter(), top.at("seed"), "seed");
+  def.runs = top.integer("runs", 1, 100000, def.runs);
+}
+
+void read_map(const Section& top, const std::string& source, ScenarioDef& def, ScenarioNodes& nodes) {
+  const YAML::Node node = required(top, "map", " (map: {image: FILE.png})");
+  if (!node.IsMap()) top.reporter().fail(node, "map must be a map of keys, got " + describe(node));
+  const Section m(top.reporter(), node, "map");
+  nodes.image.reset(required(m, "image", " (the PNG file, relative to the scenario file)"));
+  const std::string image = read_string(m.reporter(), nodes.image, "map.image");
+  if (image.empty()) m.reporter().fail(nodes.image, "map.image must name a PNG file, got an empty string");
+  std::filesystem::path path(image);
+  if (path.is_relative()) path = std::filesystem::path(source).parent_path() / path;
+  def.map.image = path.lexically_normal().string();
+  def.map.agent_radius = m.real("agent_radius", RealRange{0.0, 32.0}, def.map.agent_radius);
+  def.map.agent_collisions = m.boolean("agent_collisions", def.map.agent_collisions);
+}
+
+void read_agents(const Section& top, ScenarioDef& def, ScenarioNodes& nodes) {
+  const YAML::Node node = required(top, "agents", " (a list of start positions [x, y])");
+  if (node.IsNull() || (node.IsSequence() && node.size() == 0))
+    top.reporter().fail(node, "no agents: agents must list 1..256 start positions [x, y]");
+  require_list(top.reporter(), node, "agents", 1, 256);
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    nodes.agents.push_back(node[i]);
+    def.agents.push_back(AgentDef{read_point(top.reporter(), node[i], "agents[" + std::to_string(i) + "]")});
+  }
+}
+
+void read_tasks(const Section& top, ScenarioDef& def, ScenarioNodes& nodes) {
+  const Section t = section(top, "tasks");
+  def.tasks.initial = t.integer("initial", 0, 100000, def.tasks.initial);
+  nodes.initial.reset(t.at("initial"));
+  if (t.has("points")) {
+    const YAML::Node points = t.at("points");
+    require_list(t.reporter(), points, "tasks.points", 0, 100000);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      nodes.points.push_back(points[i]);
+      def.tasks.points.push_back(read_point(t.reporter(), points[i], "tasks.points[" + std::to_string(i) + "]"));
+    }
+  }
+  if (t.has("arrival") && !t.at("arrival").IsNull()) {
+    const Section a = section(t, "arrival");
+    ArrivalDef arrival;
+    arrival.probability = a.real("probability", RealRange{0.0, 1.0}, arrival.probability);
+    arrival.max_open = a.integer("max_open", 1, 100000, arrival.max_open);
+    def.tasks.arrival = arrival;
+  }
+  def.tasks.placement = t.choice("placement", {"uniform", "wall"}, def.tasks.placement);
+  def.tasks.allow_unreachable = t.boolean("allow_unreachable", def.tasks.allow_unreachable);
+}
+
+void read_mission(const Section& top, ScenarioDef& def) {
+  const Section m = section(top, "mission");
+  if (m.has("max_steps") && !m.at("max_steps").IsNull())
+    def.mission.max_steps = read_int(m.reporter(), m.at("max_steps"), "mission.max_steps", 1, kMaxSteps);
+}
+
+// D_T may not exceed the widths given (K_D per depth) nor 16 levels.
+void read_tree_shape(const Section& a, AuctionDef& auction) {
+  if (a.has("widths")) {
+    const YAML::Node widths = a.at("widths");
+    require_list(a.reporter(), widths, "auction.widths", 1, 16);
+    auction.widths.clear();
+    for (std::size_t i = 0; i < widths.size(); ++i)
+      auction.widths.push_back(
+          static_cast<int>(read_int(a.reporter(), widths[i], "auction.widths[" + std::to_string(i) + "]", 1, 64)));
+  }
+  auction.depth = a.integer("depth", 1, 16, auction.depth);
+  if (static_cast<std::size_t>(auction.depth) > auction.widths.size()) {
+    const YAML::Node at = a.has("depth") ? a.at("depth") : a.at("widths");
+    a.reporter().fail(at, "auction.depth is " + std::to_string(auction.depth) + " but auction.widths gives only " +
+                              std::to_string(auction.widths.size()) + " levels; depth must be in 1..len(widths)");
+  }
+}
+
+void read_auction(const Section& top, ScenarioDef& def) {
+  const Section a = section(top, "auction");
+  AuctionDef& auction = def.auction;
+  auction.period = a.integer("period", 1, 100000, auction.period);
+  auction.method = a.choice("method", {"selective", "nearest"}, auction.method);
+  auction.reward = a.real("reward", RealRange{0.0, kInf, true, false}, auction.reward);
+  auction.alpha = a.real("alpha", RealRange{0.0, 1.0, true, true}, auction.alpha);
+  read_tree_shape(a, auction);
+  auction.bundles = a.integer("bundles", 1, 1000000, auction.bundles);
+  auction.nearest = a.integer("nearest", 1, 1000, auction.nearest);
+  auction.beta = a.real("beta", RealRange{0.0, kInf}, auction.beta);
+  auction.gamma = a.real("gamma", RealRange{0.0, kInf}, auction.gamma);
+  auction.solver = a.choice("solver", {"cbc", "exact"}, auction.solver);
+  auction.planner = a.choice("planner", {"field", "astar"}, auction.planner);
+}
+
+void read_render(const Section& top, ScenarioDef& def) {
+  const Section r = section(top, "render");
+  RenderDef& render = def.render;
+  if (r.has("snapshots")) {
+    const YAML::Node snaps = r.at("snapshots");
+    require_list(r.reporter(), snaps, "render.snapshots", 0, 100000);
+    for (std::size_t i = 0; i < snaps.size(); ++i)
+      render.snapshots.push_back(read_int(r.reporter(), snaps[i], "render.snapshots[" + std::to_string(i) + "]", 0, kMaxSteps));
+  }
+  render.video = r.boolean("video", render.video);
+  render.scale = r.integer("scale", 1, 16, render.scale);
+  render.every = r.integer("every", 1, kMaxSteps, render.every);
+  render.fps = r.integer("fps", 1, 240, render.fps);
+  render.step_counter = r.boolean("step_counter", render.step_counter);
+}
+
+}  // namespace
+
+ScenarioDef read_scenario_def(const Reporter& rep, const YAML::Node& root, const std::string& source,
+                              ScenarioNodes& nodes) {
+  nodes.root.reset(root);
+  const Section top(rep, root, "");
+  ScenarioDef def;
+  read_top(top, source, def);
+  read_map(top, source, def, nodes);
+  read_agents(top, def, nodes);
+  read_tasks(top, def, nodes);
+  read_mission(top, def);
+  read_auction(top, def);
+  read_render(top, def);
+  return def;
+}
+
+}  // namespace mrta::io

@@ -1,0 +1,32 @@
+#pragma once
+// The two halves of loading a scenario: YAML into ScenarioDef, then checks against the map.
+#include "yaml_reader.hpp"
+
+#include "mrta/core/grid_map.hpp"
+#include "mrta/core/scenario_def.hpp"
+
+#include <string>
+#include <vector>
+
+namespace mrta::io {
+
+/// The nodes that the map checks report errors at.
+struct ScenarioNodes {
+  YAML::Node root;
+  YAML::Node image;                ///< map.image
+  YAML::Node initial;              ///< tasks.initial, undefined when absent
+  std::vector<YAML::Node> agents;  ///< one per agent start
+  std::vector<YAML::Node> points;  ///< one per explicit task
+};
+
+/// Reads every key of the document (keys already checked) into a ScenarioDef with
+/// map.image resolved against the folder of `source`, and notes the nodes in `nodes`.
+ScenarioDef read_scenario_def(const Reporter& rep, const YAML::Node& root, const std::string& source,
+                              ScenarioNodes& nodes);
+
+/// Loads the map and checks the scenario against it: free cells exist, starts and explicit
+/// tasks lie on free cells of the map inflated by map.agent_radius, and explicit tasks are
+/// reachable from an agent (unless tasks.allow_unreachable). Returns the map (not inflated).
+GridMap check_against_map(const Reporter& rep, const ScenarioDef& def, const ScenarioNodes& nodes);
+
+}  // namespace mrta::io

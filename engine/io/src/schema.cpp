@@ -1,0 +1,75 @@
+#include "schema.hpp"
+
+#include "did_you_mean.hpp"
+
+#include <utility>
+
+namespace mrta::io {
+
+namespace {
+
+struct SchemaSection {
+  std::string_view path;
+  std::vector<std::string_view> keys;
+};
+
+const std::vector<SchemaSection>& schema() {
+  static const std::vector<SchemaSection> table = {
+      {"", {"name", "seed", "runs", "map", "agents", "tasks", "mission", "auction", "render"}},
+      {"map", {"image", "agent_radius", "agent_collisions"}},
+      {"tasks", {"initial", "points", "arrival", "placement", "allow_unreachable"}},
+      {"tasks.arrival", {"probability", "max_open"}},
+      {"mission", {"max_steps"}},
+      {"auction",
+       {"period", "method", "reward", "alpha", "widths", "depth", "bundles", "nearest", "beta", "gamma", "solver",
+        "planner"}},
+      {"render", {"snapshots", "video", "scale", "every", "fps", "step_counter"}},
+  };
+  return table;
+}
+
+std::string join(const std::string& path, std::string_view key) {
+  return path.empty() ? std::string(key) : path + "." + std::string(key);
+}
+
+}  // namespace
+
+const std::vector<std::string_view>* section_keys(std::string_view path) {
+  for (const SchemaSection& s : schema())
+    if (s.path == path) return &s.keys;
+  return nullptr;
+}
+
+std::string unknown_key_hint(const std::string& path, std::string_view key) {
+  std::vector<std::string> siblings;
+  for (const std::string_view k : *section_keys(path)) siblings.push_back(join(path, k));
+  const std::vector<std::string_view> views(siblings.begin(), siblings.end());
+  const std::string full = join(path, key);
+  if (!closest_match(full, views).empty()) return suggestion(full, views);
+  for (const SchemaSection& s : schema())
+    for (const std::string_view k : s.keys)
+      if (k == key) return "; did you mean '" + join(std::string(s.path), k) + "'?";
+  return suggestion(full, views);
+}
+
+void check_keys(Reporter& rep, const YAML::Node& node, const std::string& path) {
+  if (!node.IsMap()) return;
+  const std::vector<std::string_view>& allowed = *section_keys(path);
+  std::vector<std::pair<std::string, YAML::Node>> seen;
+  for (const auto& kv : node) {
+    if (!kv.first.IsScalar()) rep.fail(kv.first, "a key must be a plain name, got " + describe(kv.first));
+    const std::string key = kv.first.Scalar();
+    const std::string full = join(path, key);
+    bool known = false;
+    for (const std::string_view a : allowed) known = known || a == key;
+    if (!known) rep.fail(kv.first, "unknown key '" + full + "'" + unknown_key_hint(path, key));
+    for (const auto& [k, first] : seen)
+      if (k == key) rep.fail(kv.first, "duplicate key '" + full + "' (first at line " +
+                                           std::to_string(first.Mark().line + 1) + ")");
+    seen.emplace_back(key, kv.first);
+    if (kv.second.IsNull()) rep.note_null_value(kv.first, kv.second);
+    if (section_keys(full) != nullptr) check_keys(rep, kv.second, full);
+  }
+}
+
+}  // namespace mrta::io

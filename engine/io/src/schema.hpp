@@ -1,0 +1,25 @@
+#pragma once
+// The scenario's key layout (docs/scenarios.md): which keys each section may hold.
+#include "yaml_reader.hpp"
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace mrta::io {
+
+/// The keys allowed in the section at `path` ("" is the top level, "tasks.arrival" a nested
+/// section), or nullptr when `path` is not a section.
+const std::vector<std::string_view>* section_keys(std::string_view path);
+
+/// The advice for an unknown `key` in section `path`: "; did you mean 'auction.depth'?" for a
+/// close sibling, or for the same key in another section (`depth` at the top level), else
+/// "; expected one of: ..." listing the section's keys.
+std::string unknown_key_hint(const std::string& path, std::string_view key);
+
+/// Checks the keys of `node` (the section at `path`) and of its nested sections: each must be
+/// a known key, written once. Values are left to the converters; null values are noted in
+/// `rep` so that errors about them point at their key.
+void check_keys(Reporter& rep, const YAML::Node& node, const std::string& path);
+
+}  // namespace mrta::io

@@ -1,0 +1,80 @@
+#pragma once
+// The "field" TravelCost: one Dijkstra search from a goal to every cell, reused for every
+// query to that goal. The paper (Sec. "Bundle Cost Estimation") caches task-to-task path
+// segments because their cost is the same in every bundle; a field per task goal serves all
+// segments ending at that task with one search, since the static map never changes.
+#include "mrta/planning/grid_graph.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+namespace mrta::planning {
+
+/// The three ring buckets of a field build, reused between builds to keep their capacity.
+struct FieldScratch {
+  std::vector<std::uint32_t> buckets[3];
+};
+
+/// Exact move counts from every cell to one goal. The search runs in the field's own storage:
+/// 4 bytes per cell (two 16-bit counts), or 8 when a count does not fit in 16 bits (a path of
+/// 65535 or more moves of one kind, only possible on very large maps).
+class DistanceField {
+ public:
+  /// Builds the field of `goal` (none reached when it is blocked) by Dijkstra with a bucket queue.
+  DistanceField(const GridGraph& graph, Cell goal, FieldScratch& scratch);
+
+  /// The goal cell.
+  Cell goal() const { return goal_; }
+  /// Move counts of the optimal path from cell index i to the goal; nullopt when unreachable.
+  std::optional<MoveCount> moves(std::uint32_t i) const;
+  /// Optimal cell path from a cell to the goal, found by descending the field; empty when
+  /// `from` cannot reach the goal.
+  std::vector<Cell> descend(const GridGraph& graph, Cell from) const;
+  /// Cells expanded by the build (the goal's component).
+  std::uint64_t expanded() const { return expanded_; }
+  /// Bytes held by the field's per-cell storage.
+  std::size_t memory_bytes() const;
+
+ private:
+  Cell goal_;
+  std::uint64_t expanded_ = 0;
+  std::vector<std::uint32_t> narrow_;  ///< orthogonal | diagonal << 16, all ones when unreached
+  std::vector<std::uint64_t> wide_;    ///< orthogonal | diagonal << 32; used when narrow_ overflowed
+};
+
+/// TravelCost "field": a distance field per goal cell, built on first use and kept until
+/// release(goal). cost(from, to) reads the field of `to` at `from`.
+class FieldTravelCost : public TravelCost {
+ public:
+  /// A field planner on an already inflated map.
+  explicit FieldTravelCost(std::shared_ptr<const GridMap> map);
+
+  /// Reads the field of `to` at `from`, building that field first if it is not cached.
+  CostResult cost(Cell from, Cell to) override;
+  /// As cost(), with the path found by descending the field from `from`.
+  PlanResult plan(Cell from, Cell to) override;
+  /// True when the field of `to` is cached or the map alone answers.
+  bool cached(Cell from, Cell to) const override;
+  /// Drops the field of `goal`, if any.
+  void release(Cell goal) override;
+  /// Fields built, cells they expanded, and queries since construction.
+  const PlannerStats& stats() const override { return stats_; }
+
+  /// Number of fields currently cached.
+  std::size_t field_count() const { return fields_.size(); }
+  /// Bytes held by all cached fields.
+  std::size_t memory_bytes() const;
+
+ private:
+  const DistanceField& field(Cell goal);
+
+  GridGraph graph_;
+  FieldScratch scratch_;
+  std::unordered_map<std::uint32_t, DistanceField> fields_;
+  PlannerStats stats_;
+};
+
+}  // namespace mrta::planning

@@ -1,0 +1,157 @@
+#pragma once
+// One run of a scenario: the discrete-event loop that moves agents, raises auction rounds
+// every `auction.period` steps, adds tasks, completes them and hands snapshots to observers.
+// The engine sees allocation only through the core's Bidder and Auctioneer interfaces and
+// rendering only through FrameSink: the app injects all three.
+#include "mrta/core/bidder.hpp"
+#include "mrta/core/grid_map.hpp"
+#include "mrta/core/rng.hpp"
+#include "mrta/core/scenario_def.hpp"
+#include "mrta/core/travel_cost.hpp"
+#include "mrta/core/world_snapshot.hpp"
+#include "mrta/sim/agent.hpp"
+#include "mrta/sim/event_queue.hpp"
+#include "mrta/sim/task_pool.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace mrta::physics {
+class PhysicsWorld;
+}
+
+namespace mrta::engine {
+
+/// Builds the engine's own path planner on a map (the app passes planning::make_travel_cost).
+using TravelCostFactory = std::function<std::unique_ptr<TravelCost>(std::shared_ptr<const GridMap>)>;
+
+/// What the app plugs into a Simulation.
+struct SimulationParts {
+  std::shared_ptr<const GridMap> map;        ///< obstacles as loaded
+  std::shared_ptr<const GridMap> inflated;   ///< obstacles grown by the agent radius
+  std::vector<std::unique_ptr<Bidder>> bidders;  ///< one per agent, in agent order
+  std::unique_ptr<Auctioneer> auctioneer;
+  TravelCostFactory planner_factory;         ///< for executing assigned bundles
+  StageClock* clock = nullptr;               ///< for bid_ms / solve_ms; null = no timing
+};
+
+/// One agent's part of an auction round.
+struct AgentRound {
+  AgentState state;    ///< the agent's private state (simulator's full view only)
+  BidSet bids;
+  double bid_ms = 0.0;
+};
+
+/// Everything that happened in one auction round.
+struct RoundRecord {
+  std::int64_t time = 0;
+  Announcement announcement;
+  std::vector<AgentRound> agents;
+  RoundOutcome outcome;
+  double solve_ms = 0.0;
+  const Auctioneer* auctioneer = nullptr;  ///< for bundle rewards in dumps
+};
+
+/// The outcome of a run.
+struct RunResult {
+  std::uint64_t seed = 0;
+  int agents = 0;
+  int tasks_total = 0;
+  int tasks_completed = 0;
+  int tasks_unreachable = 0;              ///< open at the end and reachable by no agent
+  std::optional<std::int64_t> makespan;   ///< step of the last completion when all were done
+  std::int64_t steps_simulated = 0;
+  bool aborted = false;                   ///< stopped by max_steps or the safety cap
+  double distance_travelled = 0.0;        ///< all agents, map units
+  int rounds = 0;
+  double bid_ms = 0.0;                    ///< mean bidding time per agent per round
+  double solve_ms = 0.0;                  ///< mean winner determination time per round
+  std::int64_t planner_calls = 0;
+  std::int64_t cache_hits = 0;
+  int solver_fallbacks = 0;
+  int liveness_rounds = 0;
+  int replans = 0;                        ///< stuck-agent replans (agent collisions on)
+  std::uint64_t state_hash = 0;           ///< hash of the final state, for determinism checks
+};
+
+/// Which steps a frame sink wants.
+struct FrameRequest {
+  FrameSink* sink = nullptr;
+  std::vector<std::int64_t> times;  ///< explicit steps
+  int every = 0;                    ///< also every this many steps and the last one; 0 = off
+};
+
+/// A single run. Owns its RNG and its event queue; two can run at once in one process.
+class Simulation {
+ public:
+  Simulation(const ScenarioDef& def, std::uint64_t seed, SimulationParts parts);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// Adds an observer of frames (before the first event is processed).
+  void attach(const FrameRequest& request);
+  /// Called after every auction round.
+  void on_round(std::function<void(const RoundRecord&)> observer) { round_observer_ = std::move(observer); }
+
+  /// Runs until the mission ends; returns the result.
+  RunResult run();
+  /// Processes one event; false when the mission has ended.
+  bool process_next();
+
+  /// Current time (step).
+  std::int64_t time() const { return time_; }
+  /// The task pool.
+  const TaskPool& tasks() const { return pool_; }
+  /// The agents' motion states.
+  const std::vector<AgentMotion>& agents() const { return agents_; }
+  /// The world as observers see it.
+  WorldSnapshot snapshot() const;
+  /// The result so far.
+  RunResult result() const;
+
+ private:
+  void schedule_step_events(std::int64_t t);
+  void handle(const Event& e);
+  void on_arrival();
+  void on_auction();
+  void on_snapshot();
+  void on_physics_step();
+  void on_completion(TaskId task, AgentId agent);
+  void on_end(bool aborted);
+  bool mission_done() const;
+  bool wants_frame(std::int64_t t) const;
+  void deliver_frame();
+  void assign(AgentMotion& agent, const std::vector<TaskId>& bundle);
+  std::vector<Waypoint> route(const AgentMotion& agent, const std::vector<TaskId>& bundle,
+                              TravelCost& planner) const;
+  void move_agents();
+  void resolve_stuck(AgentMotion& agent);
+  double now_ms() const;
+
+  ScenarioDef def_;
+  std::uint64_t seed_;
+  SimulationParts parts_;
+  Rng rng_;
+  EventQueue queue_;
+  TaskPool pool_;
+  std::vector<AgentMotion> agents_;
+  std::unique_ptr<physics::PhysicsWorld> physics_;
+  std::unique_ptr<TravelCost> planner_;
+  std::vector<FrameRequest> frames_;
+  std::function<void(const RoundRecord&)> round_observer_;
+  std::int64_t time_ = 0;
+  std::int64_t end_cap_ = 0;
+  std::int64_t last_frame_ = -1;
+  bool started_ = false;
+  bool ended_ = false;
+  RunResult result_;
+  double bid_ms_sum_ = 0.0;
+  double solve_ms_sum_ = 0.0;
+  std::int64_t bid_calls_ = 0;
+};
+
+}  // namespace mrta::engine

@@ -1,0 +1,35 @@
+#include "bitmap_font.hpp"
+
+namespace mrta::render {
+
+namespace {
+constexpr Glyph kDigits[10] = {
+    {0b01110, 0b10001, 0b10011, 0b10101, 0b11001, 0b10001, 0b01110},  // 0
+    {0b00100, 0b01100, 0b00100, 0b00100, 0b00100, 0b00100, 0b01110},  // 1
+    {0b01110, 0b10001, 0b00001, 0b00010, 0b00100, 0b01000, 0b11111},  // 2
+    {0b11111, 0b00010, 0b00100, 0b00010, 0b00001, 0b10001, 0b01110},  // 3
+    {0b00010, 0b00110, 0b01010, 0b10010, 0b11111, 0b00010, 0b00010},  // 4
+    {0b11111, 0b10000, 0b11110, 0b00001, 0b00001, 0b10001, 0b01110},  // 5
+    {0b00110, 0b01000, 0b10000, 0b11110, 0b10001, 0b10001, 0b01110},  // 6
+    {0b11111, 0b00001, 0b00010, 0b00100, 0b01000, 0b01000, 0b01000},  // 7
+    {0b01110, 0b10001, 0b10001, 0b01110, 0b10001, 0b10001, 0b01110},  // 8
+    {0b01110, 0b10001, 0b10001, 0b01111, 0b00001, 0b00010, 0b01100},  // 9
+};
+constexpr Glyph kT = {0b01000, 0b01000, 0b11110, 0b01000, 0b01000, 0b01001, 0b00110};
+constexpr Glyph kEquals = {0b00000, 0b00000, 0b11111, 0b00000, 0b11111, 0b00000, 0b00000};
+constexpr Glyph kMinus = {0b00000, 0b00000, 0b00000, 0b11111, 0b00000, 0b00000, 0b00000};
+constexpr Glyph kSpace = {0, 0, 0, 0, 0, 0, 0};
+}  // namespace
+
+const Glyph* glyph(char c) {
+  if (c >= '0' && c <= '9') return &kDigits[c - '0'];
+  switch (c) {
+    case 't': return &kT;
+    case '=': return &kEquals;
+    case '-': return &kMinus;
+    case ' ': return &kSpace;
+    default: return nullptr;
+  }
+}
+
+}  // namespace mrta::render

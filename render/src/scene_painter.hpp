@@ -1,0 +1,48 @@
+#pragma once
+// The layers of a frame, drawn with fixed-function GL into the current context.
+// Map coordinates: x right, y down, origin top-left, one unit per map cell.
+#include "mrta/core/world_snapshot.hpp"
+#include "mrta/render/image.hpp"
+
+#include <GL/gl.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace mrta::render {
+
+/// Colours and sizes of the scene, in map units unless stated.
+struct SceneStyle {
+  Rgb obstacle{48, 48, 48};
+  Rgb free{240, 240, 240};
+  Rgb task_fill{40, 190, 70};
+  Rgb task_ring{0, 100, 30};
+  Rgb done_task{150, 205, 150};
+  Rgb outline{25, 25, 25};
+  Rgb text{20, 20, 20};
+  double task_radius = 2.0;
+  double task_ring_width = 0.5;
+  double done_task_radius = 1.3;
+  double min_agent_radius = 2.5;
+  double agent_outline = 0.6;
+  double path_width = 1.0;
+};
+
+/// The style for a map: markers grow with maps larger than 200 cells so that they stay
+/// visible when the frame is shrunk to a paper column.
+SceneStyle scene_style_for(int map_width, int map_height);
+
+/// Sets the viewport to the whole frame, map units to pixels, and clears to free space.
+void begin_frame(int pixel_width, int pixel_height, int map_width, int map_height, const SceneStyle& style);
+/// Open tasks as ringed green dots, or completed ones as small faint dots.
+void draw_tasks(const std::vector<TaskInfo>& tasks, bool completed, const SceneStyle& style, double pixels_per_unit);
+/// Each agent's remaining path as a line strip in its colour, earlier agents wider.
+void draw_paths(const std::vector<AgentView>& agents, const SceneStyle& style, double pixels_per_unit);
+/// Each agent as an outlined disc in its colour.
+void draw_agents(const std::vector<AgentView>& agents, const SceneStyle& style, double pixels_per_unit);
+/// `text` in the top-left corner on a light box, font pixels `dot` frame pixels wide.
+void draw_label(const std::string& text, int dot, const SceneStyle& style, int pixel_width, int pixel_height,
+                int map_width, int map_height);
+
+}  // namespace mrta::render

@@ -1,0 +1,22 @@
+# Scenario 1 (paper, "Performance and Computation Efficiency"): 50 tasks at t = 0, uniform
+# on free cells, 4 agents at fixed starts, run until all tasks are done. Map: tunnel network 480x320.
+# Baseline: --set auction.method=nearest; other depths: --set auction.depth=3 (or 6).
+name: s1-map-c
+seed: 1
+runs: 100
+map: {image: ../../assets/maps/map_c.png, agent_radius: 0.4}
+agents: [[33, 32], [447, 32], [32, 290], [445, 291]]
+tasks:
+  initial: 50
+auction:
+  period: 5
+  method: selective
+  reward: 300
+  alpha: 0.7
+  widths: [6, 5, 4, 3, 3, 3, 2, 1, 1]
+  depth: 9
+  bundles: 1500
+  nearest: 6
+  beta: 0.5
+  gamma: 0.005
+  solver: cbc
