@@ -3,6 +3,7 @@
 #include "mrta/alloc/nearest_bidder.hpp"
 #include "mrta/alloc/selective_bidder.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -21,6 +22,16 @@ std::vector<std::string> bidder_names() { return {"nearest", "selective"}; }
 double switching_penalty(const AuctionDef& def, const AgentState& self, TaskId first_task) {
   if (!self.current_target || *self.current_target == first_task) return 0.0;
   return def.beta * def.reward * std::exp(-def.gamma * self.distance_to_target);
+}
+
+}  // namespace mrta::alloc
+
+namespace mrta::alloc {
+
+std::int32_t target_index(const std::vector<TaskInfo>& tasks, const AgentState& self) {
+  if (!self.current_target) return -1;
+  const auto it = std::find_if(tasks.begin(), tasks.end(), [&](const TaskInfo& t) { return t.id == *self.current_target; });
+  return it != tasks.end() ? static_cast<std::int32_t>(it - tasks.begin()) : -1;
 }
 
 }  // namespace mrta::alloc

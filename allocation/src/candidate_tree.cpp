@@ -38,7 +38,7 @@ void NeighbourTable::build(const std::vector<TaskInfo>& tasks, std::size_t keep)
 }
 
 void CandidateTree::build(const std::vector<TaskInfo>& tasks, const Vec2& root, const std::vector<int>& widths,
-                          int depth) {
+                          int depth, std::int32_t keep_first) {
   widths_.assign(widths.begin(), widths.begin() + std::min<std::ptrdiff_t>(depth, std::ssize(widths)));
   depth_ = static_cast<int>(widths_.size());
   nodes_.clear();
@@ -55,6 +55,9 @@ void CandidateTree::build(const std::vector<TaskInfo>& tasks, const Vec2& root, 
     root_list_.emplace_back(static_cast<std::int32_t>(j), distance(root, tasks[j].position));
   }
   sort_prefix(root_list_, std::size_t(widths_[0]), tasks);
+  const bool listed = std::any_of(root_list_.begin(), root_list_.end(), [&](const Neighbour& n) { return n.first == keep_first; });
+  if (keep_first >= 0 && static_cast<std::size_t>(keep_first) < tasks.size() && !listed)
+    root_list_.emplace_back(keep_first, distance(root, tasks[static_cast<std::size_t>(keep_first)].position));
   in_bundle_.assign(tasks.size(), 0);
   expand(0);
 }
@@ -64,8 +67,10 @@ void CandidateTree::expand(std::int32_t node) {
   if (parent.depth == depth_) return;
   const Neighbour* it = node == 0 ? root_list_.data() : neighbours_.begin(parent.task);
   const Neighbour* end = node == 0 ? it + root_list_.size() : neighbours_.end(parent.task);
+  // The root's list is already cut to its children (K_1, plus the kept current target).
+  const int width = node == 0 ? static_cast<int>(root_list_.size()) : widths_[parent.depth];
   int children = 0;
-  for (; it != end && children < widths_[parent.depth]; ++it) {
+  for (; it != end && children < width; ++it) {
     const auto [task, length] = *it;
     if (in_bundle_[task]) continue;
     const auto child = static_cast<std::int32_t>(nodes_.size());

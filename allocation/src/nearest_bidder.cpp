@@ -18,7 +18,12 @@ BidSet NearestBidder::bid(const Announcement& announcement, const AgentState& se
   const std::int64_t calls0 = cache_.planner_calls(), hits0 = cache_.cache_hits();
   const std::uint64_t expanded0 = cost_model_->stats().expanded_cells;
   cache_.begin_round(self);
-  const std::vector<std::size_t> picks = nearest_tasks(announcement.tasks, self.position);
+  std::vector<std::size_t> picks = nearest_tasks(announcement.tasks, self.position);
+  // The current target stays biddable even when it left the Euclidean-nearest set: on winding
+  // paths the agent would otherwise turn back and forth forever (docs/method.md).
+  const std::int32_t target = target_index(announcement.tasks, self);
+  if (target >= 0 && std::find(picks.begin(), picks.end(), static_cast<std::size_t>(target)) == picks.end())
+    picks.push_back(static_cast<std::size_t>(target));
   const double t1 = now();
 
   BidSet out;

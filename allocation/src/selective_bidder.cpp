@@ -1,6 +1,8 @@
 // The paper's bid generation ("Bid Generation"): candidate tree, then best-first refinement.
 #include "mrta/alloc/selective_bidder.hpp"
 
+#include "mrta/alloc/bidder_factory.hpp"
+
 #include <stdexcept>
 
 namespace mrta::alloc {
@@ -31,7 +33,7 @@ BidSet SelectiveBidder::bid(const Announcement& announcement, const AgentState& 
   const std::int64_t calls0 = cache_.planner_calls(), hits0 = cache_.cache_hits();
   const std::uint64_t expanded0 = cost_model_->stats().expanded_cells;
   cache_.begin_round(self);
-  tree_.build(announcement.tasks, self.position, def_.widths, def_.depth);
+  tree_.build(announcement.tasks, self.position, def_.widths, def_.depth, target_index(announcement.tasks, self));
   const double t1 = now();
   const std::vector<RefinedBundle>& refined = refinement_.run(tree_, announcement.tasks, self, def_, cache_);
   BidSet out = to_bids(refined, announcement.tasks);

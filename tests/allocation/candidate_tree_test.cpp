@@ -104,6 +104,21 @@ TEST(CandidateTree, TinyLineWithTieBrokenById) {
   EXPECT_DOUBLE_EQ(tree.nodes()[2].euclid, 2.0);  // 1 to task 0, then 1 to task 1
 }
 
+// The same line, widths 2,1, depth 2, keeping the far task id 3 as the current target: the
+// root gets a third child [3] with child [3, 2] (nearest to x = 10.5); a kept task already
+// among the root's nearest (id 1) changes nothing.
+TEST(CandidateTree, KeptTargetBecomesAnExtraRootChild) {
+  const auto tasks = tasks_at({{1, 0}, {2, 0}, {3, 0}, {10, 0}});
+  CandidateTree tree;
+  tree.build(tasks, Vec2(0.5, 0.5), {2, 1}, 2, 3);
+  ASSERT_EQ(tree.candidates(), 6u);
+  EXPECT_EQ(tree.bundle(5), (std::vector<std::int32_t>{3}));
+  EXPECT_EQ(tree.bundle(6), (std::vector<std::int32_t>{3, 2}));
+  EXPECT_DOUBLE_EQ(tree.nodes()[5].euclid, 10.0);
+  tree.build(tasks, Vec2(0.5, 0.5), {2, 1}, 2, 1);
+  EXPECT_EQ(tree.candidates(), 4u);
+}
+
 // Three tasks, widths 6,5,4: take what there is, 3 + 3*2 + 6*1 = 15 nodes (all orders).
 TEST(CandidateTree, FewerTasksThanWidth) {
   const auto tasks = tasks_at({{1, 1}, {5, 2}, {3, 8}});

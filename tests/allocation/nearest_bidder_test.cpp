@@ -116,6 +116,20 @@ TEST(NearestBidder, PenaltyAndStartOffset) {
   EXPECT_DOUBLE_EQ(out.bids[2].cost, 4.25 + p);
 }
 
+// Heading to the far task 4 at (10,11) with nearest = 2: the bids are the two nearest (0, 1,
+// with the switching penalty) plus the current target 4 itself (no penalty), so a target that
+// drifts out of the Euclidean-nearest set stays biddable.
+TEST(NearestBidder, CurrentTargetStaysBiddable) {
+  WallWorld w;
+  w.agent.current_target = 4;
+  w.agent.distance_to_target = 40.0;
+  const BidSet out = w.bidder(2)->bid(w.announcement, w.agent);
+  ASSERT_EQ(out.bids.size(), 3u);
+  EXPECT_EQ(out.bids[2].tasks, std::vector<TaskId>{4});
+  EXPECT_EQ(out.details[2].penalty, 0.0);
+  EXPECT_GT(out.details[0].penalty, 0.0);
+}
+
 // Tasks 8 at (3,5) and 2 at (7,5) are both 2 from an agent at (5,5): the smaller id wins.
 TEST(NearestBidder, TiesBrokenById) {
   Announcement a;

@@ -42,7 +42,9 @@ TEST(SelectiveBidder, BidsAreConsistentAndBestFirst) {
   s.in.agent.distance_to_target = 30.0;
   auto bidder = s.make();
   const BidSet out = bidder->bid(s.in.announcement, s.in.agent);
-  EXPECT_EQ(out.stats.tree_nodes, 24276);
+  // Task 10 is not among the agent's 6 nearest: as its current target it gets a root subtree of
+  // its own (one sixth of the 24276-node tree), so the tree has 24276 + 4046 nodes.
+  EXPECT_EQ(out.stats.tree_nodes, 24276 + 24276 / 6);
   ASSERT_EQ(out.bids.size(), 1500u);
   ASSERT_EQ(out.details.size(), out.bids.size());
   const std::set<TaskId> pocket = {s.in.announcement.tasks[0].id, s.in.announcement.tasks[1].id};

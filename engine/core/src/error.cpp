@@ -7,8 +7,8 @@ namespace mrta {
 namespace {
 std::string place(const std::string& file, int line, int col) {
   std::string s = file;
-  if (line > 0) s += ":" + std::to_string(line);
-  if (col > 0) s += ":" + std::to_string(col);
+  if (line > 0) s.append(1, ':').append(std::to_string(line));
+  if (col > 0) s.append(1, ':').append(std::to_string(col));
   return s;
 }
 }  // namespace

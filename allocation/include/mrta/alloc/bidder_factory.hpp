@@ -25,4 +25,7 @@ std::vector<std::string> bidder_names();
 /// the agent has no target or the first task is the target.
 double switching_penalty(const AuctionDef& def, const AgentState& self, TaskId first_task);
 
+/// Index in `tasks` of the agent's current target, or -1 when it has none or it is not announced.
+std::int32_t target_index(const std::vector<TaskInfo>& tasks, const AgentState& self);
+
 }  // namespace mrta::alloc

@@ -44,7 +44,10 @@ class CandidateTree {
   /// Builds the tree from the agent at `root` over the open `tasks`: a node at depth D
   /// (1-based) gets the widths[D-1] tasks nearest to its own task (the root: to `root`) that
   /// are not yet in its bundle; expansion stops at `depth`. Needs widths.size() >= depth.
-  void build(const std::vector<TaskInfo>& tasks, const Vec2& root, const std::vector<int>& widths, int depth);
+  /// `keep_first` (a task index, or -1) is made a child of the root even when it is not
+  /// among the K_1 nearest: the agent's current target stays biddable (docs/method.md).
+  void build(const std::vector<TaskInfo>& tasks, const Vec2& root, const std::vector<int>& widths, int depth,
+             std::int32_t keep_first = -1);
   /// All nodes, the root first.
   const std::vector<TreeNode>& nodes() const { return nodes_; }
   /// Number of candidate bundles (every node but the root).
