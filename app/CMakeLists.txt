@@ -1,6 +1,7 @@
 # The command line's commands as a library (tests call them in-process), and the executable.
 add_library(mrta_app STATIC
   commands.cpp
+  interrupt.cpp
   runner.cpp
   results_writer.cpp
   wiring.cpp

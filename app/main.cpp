@@ -1,5 +1,6 @@
 // mrtasim: the command line. Parses arguments, calls a command, maps errors to exit statuses.
 #include "commands.hpp"
+#include "interrupt.hpp"
 #include "mrta/core/error.hpp"
 
 #include <CLI/CLI.hpp>
@@ -74,6 +75,7 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? kExitOk : kExitBadInput;
   }
+  install_interrupt_handlers();
   try {
     if (app.got_subcommand("plan")) return plan_command(plan);
     if (app.got_subcommand("check")) return check_command(check_file, check_sets);

@@ -40,7 +40,7 @@ std::string runs_csv_row(const ScenarioDef& def, int run, const engine::RunResul
 
 std::string rounds_csv_header() {
   return "run,time,agent,bids,tree_ms,refine_ms,solve_ms,planner_calls,cache_hits,expanded_cells,"
-         "tree_nodes,bid_ms,assigned_tasks,objective,status,solver\n";
+         "tree_nodes,bid_ms,assigned_tasks,objective,status,solver,fallback,liveness\n";
 }
 
 std::string rounds_csv_rows(int run, const engine::RoundRecord& round, bool timing) {
@@ -57,7 +57,8 @@ std::string rounds_csv_rows(int run, const engine::RoundRecord& round, bool timi
         ms(round.solve_ms, timing), std::to_string(s.planner_calls), std::to_string(s.cache_hits),
         std::to_string(s.expanded_cells), std::to_string(s.tree_nodes), ms(a.bid_ms, timing),
         std::to_string(assigned), io::format_number(round.outcome.objective), to_string(round.outcome.status),
-        round.outcome.solver,
+        round.outcome.solver, round.outcome.fallback ? "true" : "false",
+        round.outcome.liveness_rule ? "true" : "false",
     });
   }
   return out;

@@ -2,6 +2,7 @@
 
 #include "mrta/io/atomic_file.hpp"
 #include "mrta/render/frame_sinks.hpp"
+#include "interrupt.hpp"
 #include "results_writer.hpp"
 #include "wiring.hpp"
 
@@ -17,11 +18,6 @@ namespace mrta::app {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct RunOutput {
-  engine::RunResult result;
-  std::string rounds;
-};
 
 // Frame sinks of one run; created only when something is rendered, so a run without
 // rendering never creates a GL context.
@@ -48,7 +44,10 @@ RunSinks attach_sinks(engine::Simulation& sim, const ScenarioDef& def, const Gri
   return sinks;
 }
 
-RunOutput run_one(const io::Scenario& scenario, const SharedMaps& maps, const RunRequest& req, int run) {
+}  // namespace
+
+std::optional<RunOutput> run_one(const io::Scenario& scenario, const SharedMaps& maps, const RunRequest& req,
+                                 int run) {
   const ScenarioDef& def = scenario.def;
   SteadyClock clock(req.timing);
   auto sim = make_simulation(def, maps, run_seed(def.seed, static_cast<std::uint64_t>(run)), &clock);
@@ -61,19 +60,25 @@ RunOutput run_one(const io::Scenario& scenario, const SharedMaps& maps, const Ru
     if (req.dump_rounds)
       io::write_file_atomic(dump_dir + "/round-" + std::to_string(round.time) + ".json", round_json(def, round));
   });
-  out.result = sim->run();
+  while (!interrupted() && sim->process_next()) {
+  }
+  if (interrupted()) return std::nullopt;  // an unfinished run is dropped, never half-written
+  out.result = sim->result();
   if (sinks.video) sinks.video->finish();
   return out;
 }
 
-void write_tables(const ScenarioDef& def, const RunRequest& req, const std::vector<RunOutput>& outputs) {
+namespace {
+
+void write_tables(const ScenarioDef& def, const RunRequest& req, const std::vector<std::optional<RunOutput>>& outputs) {
   io::AtomicFile runs((fs::path(req.out) / "runs.csv").string());
   io::AtomicFile rounds((fs::path(req.out) / "rounds.csv").string());
   runs.stream() << runs_csv_header();
   rounds.stream() << rounds_csv_header();
   for (std::size_t i = 0; i < outputs.size(); ++i) {
-    runs.stream() << runs_csv_row(def, req.first_run + static_cast<int>(i), outputs[i].result, req.timing);
-    rounds.stream() << outputs[i].rounds;
+    if (!outputs[i]) continue;  // interrupted before it finished
+    runs.stream() << runs_csv_row(def, req.first_run + static_cast<int>(i), outputs[i]->result, req.timing);
+    rounds.stream() << outputs[i]->rounds;
   }
   runs.commit();
   rounds.commit();
@@ -84,15 +89,16 @@ void write_tables(const ScenarioDef& def, const RunRequest& req, const std::vect
 int run_scenario(const io::Scenario& scenario, const RunRequest& req) {
   io::make_dirs(req.out);
   const SharedMaps maps = share_maps(scenario);
-  std::vector<RunOutput> outputs(static_cast<std::size_t>(req.runs));
+  std::vector<std::optional<RunOutput>> outputs(static_cast<std::size_t>(req.runs));
   std::atomic<int> next{0};
   std::atomic<int> done{0};
   std::mutex report;
   std::exception_ptr failure;
   auto worker = [&] {
-    for (int i = next++; i < req.runs; i = next++) {
+    for (int i = next++; i < req.runs && !interrupted(); i = next++) {
       try {
         outputs[static_cast<std::size_t>(i)] = run_one(scenario, maps, req, req.first_run + i);
+        if (!outputs[static_cast<std::size_t>(i)]) return;
       } catch (...) {
         std::lock_guard<std::mutex> lock(report);
         if (!failure) failure = std::current_exception();
@@ -113,7 +119,7 @@ int run_scenario(const io::Scenario& scenario, const RunRequest& req) {
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
   if (req.tables) write_tables(scenario.def, req, outputs);
-  return 0;
+  return interrupted() ? interrupt_exit_status() : 0;
 }
 
 }  // namespace mrta::app

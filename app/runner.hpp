@@ -2,7 +2,10 @@
 // Runs the runs of a scenario on a pool of threads and writes runs.csv, rounds.csv, round
 // dumps, snapshots and the video.
 #include "mrta/io/scenario_loader.hpp"
+#include "mrta/sim/simulation.hpp"
+#include "wiring.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,7 +26,19 @@ struct RunRequest {
   bool tables = true;             ///< write runs.csv and rounds.csv
 };
 
-/// Runs the request; returns the process exit status. Throws mrta::InputError for an output
+/// One finished run: its result and its rounds.csv rows.
+struct RunOutput {
+  engine::RunResult result;
+  std::string rounds;  ///< rounds.csv rows, no header
+};
+
+/// Runs run number `run` of a scenario (seed run_seed(seed, run)) with the request's
+/// rendering and dump options; nullopt when SIGINT/SIGTERM stopped it before the end.
+std::optional<RunOutput> run_one(const io::Scenario& scenario, const SharedMaps& maps, const RunRequest& request,
+                                 int run);
+
+/// Runs the request; returns the process exit status (130/143 when interrupted, after
+/// writing the tables of the runs that finished). Throws mrta::InputError for an output
 /// folder that cannot be written.
 int run_scenario(const io::Scenario& scenario, const RunRequest& request);
 
