@@ -4,10 +4,15 @@ add_library(mrta_app STATIC
   interrupt.cpp
   runner.cpp
   results_writer.cpp
+  study.cpp
+  study_file.cpp
+  study_manifest.cpp
+  study_progress.cpp
+  study_tables.cpp
   wiring.cpp
 )
 target_include_directories(mrta_app PUBLIC .)
-target_link_libraries(mrta_app PUBLIC mrta_engine mrta_io PRIVATE mrta_allocation mrta_planning mrta_render Threads::Threads)
+target_link_libraries(mrta_app PUBLIC mrta_engine mrta_io PRIVATE mrta_allocation mrta_planning mrta_render Threads::Threads yaml-cpp)
 mrta_module_options(mrta_app)
 
 add_executable(mrtasim main.cpp)

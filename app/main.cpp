@@ -1,6 +1,7 @@
 // mrtasim: the command line. Parses arguments, calls a command, maps errors to exit statuses.
 #include "commands.hpp"
 #include "interrupt.hpp"
+#include "study.hpp"
 #include "mrta/core/error.hpp"
 
 #include <CLI/CLI.hpp>
@@ -46,6 +47,25 @@ void add_render(CLI::App& app, RenderArgs& a) {
   c->add_flag("--video", a.video, "Also write OUT/<name>.mp4");
 }
 
+void add_study(CLI::App& app, StudyArgs& a) {
+  auto* c = app.add_subcommand("study", "Run every (cell, run) of a study file (docs/studies.md)");
+  c->add_option("file", a.file, "Study YAML")->required();
+  c->add_option("--jobs", a.jobs, "Parallel runs (default: all cores)");
+  c->add_option("--out", a.out, "Output folder (default: out/<study name>)");
+  c->add_option("--shard", a.shard, "I/N: run the work items whose index % N == I (0-based)");
+  c->add_flag("--resume", a.resume, "Skip the runs already in OUT/runs.csv");
+  c->add_flag("--quiet", a.quiet, "No progress on stderr");
+  c->add_flag("--no-timing", a.no_timing, "Write 0 in timing columns (byte-identical outputs)");
+  c->add_flag("--no-render", a.no_render, "Skip the cells' snapshots and videos");
+  c->add_flag("--list", a.list, "Print the cells and their runs, then exit");
+}
+
+void add_merge(CLI::App& app, std::vector<std::string>& dirs, std::string& out) {
+  auto* c = app.add_subcommand("merge", "Combine study shard folders into one");
+  c->add_option("dirs", dirs, "Study output folders")->required();
+  c->add_option("--out", out, "Merged folder")->required();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -62,6 +82,11 @@ int main(int argc, char** argv) {
   add_plan(app, plan);
   add_run(app, run);
   add_render(app, render);
+  StudyArgs study;
+  std::vector<std::string> merge_dirs;
+  std::string merge_out;
+  add_study(app, study);
+  add_merge(app, merge_dirs, merge_out);
   auto* check = app.add_subcommand("check", "Validate a scenario file and print a summary");
   check->add_option("scenario", check_file, "Scenario YAML")->required();
   check->add_option("--set", check_sets, "Override a key (repeatable)");
@@ -81,6 +106,8 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("check")) return check_command(check_file, check_sets);
     if (app.got_subcommand("run")) return run_command(run);
     if (app.got_subcommand("render")) return render_command(render);
+    if (app.got_subcommand("study")) return study_command(study);
+    if (app.got_subcommand("merge")) return merge_command(merge_dirs, merge_out, false);
     if (app.got_subcommand("maps")) return maps_command(map_files, maps_out, maps_scale);
   } catch (const mrta::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";

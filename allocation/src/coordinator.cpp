@@ -60,18 +60,35 @@ std::vector<ValidBid> collect_bids(const std::vector<AgentBids>& bids, const Ann
   return valid;
 }
 
-/// The liveness rule's pick: highest utility, then lowest agent id, then lowest bid index.
-std::size_t liveness_pick(const std::vector<ValidBid>& valid) {
-  std::size_t best = 0;
-  for (std::size_t i = 1; i < valid.size(); ++i) {
-    const ValidBid& a = valid[i];
-    const ValidBid& b = valid[best];
-    if (a.utility != b.utility ? a.utility > b.utility
-                               : (a.agent_id != b.agent_id ? a.agent_id < b.agent_id : a.bid < b.bid)) {
-      best = i;
-    }
+/// The liveness rule's picks for agents without a winner: best utility first (ties: lowest
+/// agent id, then lowest bid index), one bid per agent, on tasks no winner or earlier pick
+/// holds: every idle agent that can work does.
+std::vector<std::size_t> liveness_picks(const std::vector<ValidBid>& valid, const std::vector<std::size_t>& winners,
+                                        int agents, int tasks) {
+  std::vector<std::size_t> order(valid.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+    const ValidBid& a = valid[x];
+    const ValidBid& b = valid[y];
+    if (a.utility != b.utility) return a.utility > b.utility;
+    return a.agent_id != b.agent_id ? a.agent_id < b.agent_id : a.bid < b.bid;
+  });
+  std::vector<char> agent_busy(static_cast<std::size_t>(agents), 0), task_taken(static_cast<std::size_t>(tasks), 0);
+  for (std::size_t w : winners) {
+    agent_busy[static_cast<std::size_t>(valid[w].agent)] = 1;
+    for (int t : valid[w].tasks) task_taken[static_cast<std::size_t>(t)] = 1;
   }
-  return best;
+  std::vector<std::size_t> picks;
+  for (std::size_t i : order) {
+    const ValidBid& v = valid[i];
+    if (agent_busy[static_cast<std::size_t>(v.agent)]) continue;
+    if (std::any_of(v.tasks.begin(), v.tasks.end(), [&](int t) { return task_taken[static_cast<std::size_t>(t)]; }))
+      continue;
+    agent_busy[static_cast<std::size_t>(v.agent)] = 1;
+    for (int t : v.tasks) task_taken[static_cast<std::size_t>(t)] = 1;
+    picks.push_back(i);
+  }
+  return picks;
 }
 
 }  // namespace
@@ -117,9 +134,10 @@ RoundOutcome Coordinator::allocate(const std::vector<AgentBids>& bids) {
   const SolveResult result = solve(problem, outcome);
   std::vector<std::size_t> winners;
   for (int j : result.chosen) winners.push_back(column_bid[static_cast<std::size_t>(j)]);
-  if (winners.empty() && !valid.empty()) {
-    winners.push_back(liveness_pick(valid));
-    outcome.liveness_rule = true;
+  if (winners.empty() || def_.idle == "work") {
+    const std::vector<std::size_t> picks = liveness_picks(valid, winners, problem.agents, problem.tasks);
+    winners.insert(winners.end(), picks.begin(), picks.end());
+    outcome.liveness_rule = !picks.empty();
   }
   for (std::size_t i : winners) {
     Assignment& a = outcome.assignments[valid[i].entry];

@@ -21,4 +21,4 @@ auction:
   nearest: 6
   beta: 0.5
   gamma: 0.005
-  solver: cbc
+  solver: exact             # same optima as cbc (tests/allocation contract suite), ~15x faster here

@@ -21,7 +21,7 @@ auction:
   bundles: 1500
   beta: 0.5
   gamma: 0.005
-  solver: cbc
+  solver: exact             # same optima as cbc (tests/allocation contract suite), ~15x faster here
 render:
   snapshots: [0, 100, 275, 520]
   video: true

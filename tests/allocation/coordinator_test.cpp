@@ -122,8 +122,9 @@ TEST(Coordinator, DropsBidsWithUnknownOrDuplicateTasks) {
 }
 
 // Every single task costs more than R_t = 300: utilities agent 0: {1} -100, {2} -120;
-// agent 1: {1} -110, {2} -100. The optimum is empty, so the liveness rule assigns the best
-// valid bid; -100 ties between agent 0 bid 0 and agent 1 bid 1: the lower agent, 0, wins.
+// agent 1: {1} -110, {2} -100. The optimum is empty, so the liveness rule assigns greedily,
+// best first, one bid per agent on free tasks: -100 ties between agent 0 bid 0 and agent 1
+// bid 1, the lower agent, 0, goes first with {1}; agent 1 then gets {2}. Objective -200.
 TEST(Coordinator, LivenessRuleAssignsBestBidWhenAllUtilitiesAreNegative) {
   for (const std::string& solver : solver_names()) {
     auto c = coordinator(solver);
@@ -133,9 +134,22 @@ TEST(Coordinator, LivenessRuleAssignsBestBidWhenAllUtilitiesAreNegative) {
     EXPECT_EQ(out.columns, 0);
     EXPECT_EQ(out.assignments[0].bid, 0);
     EXPECT_EQ(out.assignments[0].tasks, (std::vector<TaskId>{1}));
-    EXPECT_EQ(out.assignments[1].bid, -1);
-    EXPECT_NEAR(out.objective, -100.0, 1e-9);
+    EXPECT_EQ(out.assignments[1].bid, 1);
+    EXPECT_EQ(out.assignments[1].tasks, (std::vector<TaskId>{2}));
+    EXPECT_NEAR(out.objective, -200.0, 1e-9);
   }
+}
+
+// Both agents' only cheap-ish bids want task 1 (utility -50 and -60); agent 1's other bid {2}
+// is worse (-90) but free: the greedy rule gives agent 0 {1} and agent 1 {2}, never one task twice.
+TEST(Coordinator, LivenessRuleNeverAssignsATaskTwice) {
+  auto c = coordinator("exact");
+  c->announce(0, tasks_with_ids({1, 2}));
+  const RoundOutcome out = c->allocate({{0, {{{1}, 350.0}}}, {1, {{{1}, 360.0}, {{2}, 390.0}}}});
+  EXPECT_TRUE(out.liveness_rule);
+  EXPECT_EQ(out.assignments[0].tasks, (std::vector<TaskId>{1}));
+  EXPECT_EQ(out.assignments[1].tasks, (std::vector<TaskId>{2}));
+  EXPECT_NEAR(out.objective, -140.0, 1e-9);
 }
 
 // No valid bid at all (all name an unannounced task): nothing to assign, no rule.

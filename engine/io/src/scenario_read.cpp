@@ -148,6 +148,7 @@ void read_auction(const Section& top, ScenarioDef& def) {
   auction.gamma = a.real("gamma", RealRange{0.0, kInf}, auction.gamma);
   auction.solver = a.choice("solver", {"cbc", "exact"}, auction.solver);
   auction.planner = a.choice("planner", {"field", "astar"}, auction.planner);
+  auction.idle = a.choice("idle", {"work", "wait"}, auction.idle);
 }
 
 void read_render(const Section& top, ScenarioDef& def) {

@@ -22,7 +22,7 @@ const std::vector<SchemaSection>& schema() {
       {"mission", {"max_steps"}},
       {"auction",
        {"period", "method", "reward", "alpha", "widths", "depth", "bundles", "nearest", "beta", "gamma", "solver",
-        "planner"}},
+        "planner", "idle"}},
       {"render", {"snapshots", "video", "scale", "every", "fps", "step_counter"}},
   };
   return table;

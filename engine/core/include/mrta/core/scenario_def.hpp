@@ -61,6 +61,9 @@ struct AuctionDef {
   double gamma = 0.005;                             ///< switching penalty scaling, 1/px
   std::string solver = "cbc";                       ///< "cbc" | "exact"
   std::string planner = "field";                    ///< bidders' TravelCost: "field" | "astar"
+  /// Agents the optimum leaves idle: "work" = take their best leftover bid on free tasks even
+  /// at utility <= 0; "wait" = stay idle unless every agent is idle (docs/method.md).
+  std::string idle = "work";
 };
 
 /// `render:` what the renderer observes.

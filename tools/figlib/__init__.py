@@ -1,0 +1,8 @@
+"""Modules of tools/figures: read mrtasim result folders, summarise them, draw and report.
+
+tables  -- runs.csv / rounds.csv of `mrtasim run` and `mrtasim study` folders into Run records
+stats   -- summaries, bootstrap confidence intervals, the claim verdicts
+plots   -- the paper's figures (matplotlib, Agg backend)
+report  -- OUT/report.md
+output  -- atomic, reproducible file writing
+"""
