@@ -55,3 +55,7 @@ if(MRTA_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
+
+if(MRTA_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()

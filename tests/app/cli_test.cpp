@@ -1,8 +1,14 @@
 // End-to-end tests of the mrtasim binary: exit statuses, outputs and their determinism.
 #include <gtest/gtest.h>
 
+#include <spawn.h>
+#include <sys/wait.h>
+
 #include <array>
+#include <chrono>
+#include <csignal>
 #include <cstdio>
+#include <thread>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -153,11 +159,69 @@ TEST(Cli, DynamicRunAbortsAndSnapshots) {
   fs::remove_all(out);
 }
 
+// render writes exactly the asked steps of one run, and maps writes one figure per map at
+// map size x scale.
+TEST(Cli, RenderAndMapsCommands) {
+  const fs::path out = scratch("render");
+  const Output r = run("render " + data("small.yaml") + " --at 0,7,30 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.text;
+  for (const char* f : {"step-0.png", "step-7.png", "step-30.png"})
+    EXPECT_TRUE(fs::exists(out / "snapshots" / "run-0" / f)) << f;
+  EXPECT_FALSE(fs::exists(out / "runs.csv"));
+  const Output m = run("maps " + data("rooms.png") + " " + data("split.png") + " --scale 3 --out " + out.string());
+  ASSERT_EQ(m.status, 0) << m.text;
+  const std::string png = slurp(out / "rooms.png");
+  ASSERT_GT(png.size(), 24u);
+  auto be32 = [&](std::size_t at) {
+    return (unsigned(static_cast<unsigned char>(png[at])) << 24) | (unsigned(static_cast<unsigned char>(png[at + 1])) << 16) |
+           (unsigned(static_cast<unsigned char>(png[at + 2])) << 8) | unsigned(static_cast<unsigned char>(png[at + 3]));
+  };
+  EXPECT_EQ(be32(16), 48u * 3);  // IHDR width
+  EXPECT_EQ(be32(20), 32u * 3);  // IHDR height
+  EXPECT_TRUE(fs::exists(out / "split.png"));
+  fs::remove_all(out);
+}
+
 // An output folder that cannot be created is a clear error, exit 2, nothing written.
 TEST(Cli, UnwritableOutputFolder) {
   const Output o = run("run " + data("small.yaml") + " --quiet --out /proc/mrtasim-cannot-write");
   EXPECT_EQ(o.status, 2) << o.text;
   EXPECT_NE(o.text.find("/proc/mrtasim-cannot-write"), std::string::npos) << o.text;
+}
+
+// SIGINT or SIGTERM during a long run: exit 130 / 143, and runs.csv holds the header and
+// only complete rows of runs that finished (fewer than asked for); no temporary file is left.
+TEST(Cli, InterruptKeepsFinishedRuns) {
+  for (const int sig : {SIGINT, SIGTERM}) {
+    const fs::path out = scratch("interrupt" + std::to_string(sig));
+    const std::string exe = MRTASIM_EXE, scenario = data("small.yaml"), dir = out.string();
+    std::vector<std::string> args = {exe, "run", scenario, "--runs", "400", "--jobs", "1", "--quiet", "--out", dir};
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    pid_t pid = 0;
+    ASSERT_EQ(posix_spawn(&pid, exe.c_str(), nullptr, nullptr, argv.data(), environ), 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    kill(pid, sig);
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
+    std::istringstream runs(slurp(out / "runs.csv"));
+    std::string line;
+    std::getline(runs, line);
+    EXPECT_EQ(line.rfind("scenario,map,", 0), 0u);
+    int rows = 0;
+    while (std::getline(runs, line)) {
+      ++rows;
+      EXPECT_EQ(std::count(line.begin(), line.end(), ','), 22) << line;
+    }
+    EXPECT_GT(rows, 0);
+    EXPECT_LT(rows, 400);
+    for (const auto& entry : fs::directory_iterator(out))
+      EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path();
+    fs::remove_all(out);
+  }
 }
 
 }  // namespace

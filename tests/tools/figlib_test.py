@@ -10,7 +10,7 @@ import unittest
 sys.dont_write_bytecode = True
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
 
-from figlib import stats, tables  # noqa: E402
+from figlib import report, stats, tables  # noqa: E402
 
 RUNS_HEADER = ("scenario,map,method,depth,run,seed,agents,tasks_total,tasks_completed,makespan_steps,"
                "steps_simulated,aborted,distance_travelled,rounds,bid_ms,solve_ms,tasks_unreachable,"
@@ -151,6 +151,32 @@ class TablesTest(unittest.TestCase):
         self.assertEqual(runs[0].kind, "")
         self.assertTrue(any("rounds.csv is absent" in n for n in notes))
         self.assertTrue(any("small" in n and "ignored" in n for n in notes))
+
+
+def s1_run(variant, run, makespan, round_ms):
+    return tables.Run(folder="f", cell="", run=run, scenario="s1-map-a", kind="s1", map="map_a", variant=variant,
+                      makespan=makespan, completed=12, aborted=False, tree_ms=[0.0], refine_ms=[0.0],
+                      solve_ms=list(round_ms), round_ms=list(round_ms))
+
+
+class ReportTest(unittest.TestCase):
+    def test_claims_rows_for_a_tiny_scenario_1(self):
+        # Baseline makespans 100 and 100, D_T=3 makespans 85 and 85: 15% sooner, inside 14-18,
+        # so "holds". Computation per round 4 ms against 6 ms: ratio 1.50, within 0.5-2: "holds".
+        runs = [s1_run("baseline", 0, 100, [4.0]), s1_run("baseline", 1, 100, [4.0]),
+                s1_run("D_T=3", 0, 85, [6.0]), s1_run("D_T=3", 1, 85, [6.0])]
+        text = report.build_report(runs, [], [], [])
+        self.assertIn("| Map A | D_T=3 | 2 | 85.0 | 0.0 | 85.0 | 15.0 | [15.0, 15.0] |", text)
+        self.assertIn("| Map A | D_T=3 | 14 to 18 % | 15.0 % | [15.0, 15.0] | holds |", text)
+        self.assertIn("| Map A | D_T=3 | ratio 0.5 to 2 | 1.50 x | [1.50, 1.50] | holds |", text)
+        self.assertIn("| Map A | D_T=3 | total per round | 2 | 6 | 0 | 6 |", text)
+
+    def test_zero_timings_give_no_computation_claim(self):
+        runs = [s1_run("baseline", 0, 100, [0.0]), s1_run("D_T=3", 0, 90, [0.0])]
+        text = report.build_report(runs, [], [], [])
+        self.assertIn("Every timing in rounds.csv is 0", text)
+        self.assertNotIn("computation time similar to the baseline |", text)
+        self.assertIn("| Map A | D_T=3 | 14 to 18 % | 10.0 % | [10.0, 10.0] | partly (smaller than claimed) |", text)
 
 
 if __name__ == "__main__":

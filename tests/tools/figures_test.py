@@ -4,8 +4,9 @@
     /usr/bin/python3 tests/tools/figures_test.py --mrtasim build/app/mrtasim
 
 Runs the binary on s1-like (maps a and b; baseline, D_T = 2, 3), s2-like (baseline, D_T = 3)
-and s3-like (snapshots at 0, 20, 40) scenarios of tests/tools/data, 2 runs each, draws every
-figure, and checks the report's numbers against a direct recomputation from the CSV files.
+and s3-like (snapshots at 0, 20, 40) scenarios of tests/tools/data, 2 runs each, as plain run
+folders and as one `mrtasim study`; draws every figure and checks the report's numbers against
+a direct recomputation from the CSV files.
 """
 
 import argparse
@@ -86,6 +87,9 @@ class FiguresTest(unittest.TestCase):
         simulate(cls.s2[1], "s2.yaml")
         cls.s3 = os.path.join(root, "s3")
         simulate(cls.s3, "s3.yaml")
+        cls.study = os.path.join(root, "study")
+        subprocess.run([MRTASIM, "study", os.path.join(DATA, "study.yaml"), "--quiet", "--out", cls.study],
+                       check=True)
         cls.dirs = sorted(cls.s1.values()) + cls.s2 + [cls.s3]
         cls.out = os.path.join(root, "out")
         cls.result = figures(cls.dirs, cls.out)
@@ -150,8 +154,22 @@ class FiguresTest(unittest.TestCase):
                     self.assertIsNotNone(line, (claim, m, d))
                     self.assertRegex(line, r"\| (holds|partly.*|does not hold) \|$")
 
+    def test_mrtasim_study_output_gives_the_same_outcome_tables(self):
+        # tests/tools/data/study.yaml runs the same scenarios with the same seeds as the plain
+        # folders, so the outcome tables agree (timings differ from run to run).
+        out = os.path.join(self.tmp.name, "out-real-study")
+        result = figures([self.study], out)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertNotIn("skipped", result.stderr)  # snapshots found under cells/part=s3/
+        for stem in STEMS:
+            self.assertGreater(os.path.getsize(os.path.join(out, "figures", f"{stem}.pdf")), 1000, stem)
+        with open(os.path.join(out, "report.md")) as f:
+            report = f.read()
+        for heading in ("Scenario 1: time", "Scenario 2", "Scenario 3"):
+            self.assertEqual(section(report, heading), section(self.report, heading))
+
     def test_study_layout_gives_the_same_tables_and_figure(self):
-        study = os.path.join(self.tmp.name, "study")
+        study = os.path.join(self.tmp.name, "study-copy")
         make_study(sorted(self.s1.values()), study)
         out = os.path.join(self.tmp.name, "out-study")
         result = figures([study], out)

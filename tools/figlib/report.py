@@ -63,6 +63,10 @@ def metric_section(groups, metric, figure):
     return lines + [""]
 
 
+def _has_timings(groups):
+    return any(x != 0 for runs in groups.values() for r in runs for x in r.round_ms)
+
+
 def computation_rows(groups):
     """Rows (map, variant, stage, n, mean, sd, median) of the scenario-1 round timings."""
     rows = []
@@ -79,6 +83,8 @@ def computation_section(groups):
     lines = ["## Scenario 1: computation per auction round (s1_computation_*)", ""]
     if not any(r.round_ms for runs in groups.values() for r in runs):
         return lines + ["No rounds.csv rows for scenario 1 in the input.", ""]
+    if not _has_timings(groups):
+        return lines + ["Every timing in rounds.csv is 0 (the runs used `--no-timing`): no computation times.", ""]
     lines += ["Times in ms. Tree generation and cost estimation: one value per agent per round "
               "(`tree_ms`, `refine_ms`); winner determination: one per round (`solve_ms`); total per "
               "round: the mean over agents of `bid_ms` plus `solve_ms` (agents bid in parallel, "
@@ -118,7 +124,9 @@ def similar_claims(groups):
 
 def claims_section(groups_by_kind):
     lines = ["## The paper's claims beside our numbers", ""]
-    rows = improvement_claims(groups_by_kind["s1"], scenarios.S1) + similar_claims(groups_by_kind["s1"])
+    rows = improvement_claims(groups_by_kind["s1"], scenarios.S1)
+    if _has_timings(groups_by_kind["s1"]):
+        rows += similar_claims(groups_by_kind["s1"])
     rows += improvement_claims(groups_by_kind["s2"], scenarios.S2)
     if not rows:
         return lines + ["No variant with a baseline on the same map: nothing to compare.", ""]

@@ -1,0 +1,2 @@
+map: {image: corrupt.png}
+agents: [[1, 1]]

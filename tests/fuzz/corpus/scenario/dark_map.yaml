@@ -1,0 +1,2 @@
+map: {image: dark.png}
+agents: [[1, 1]]

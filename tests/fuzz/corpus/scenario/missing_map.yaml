@@ -1,0 +1,2 @@
+map: {image: nowhere/none.png}
+agents: [[1, 1]]

@@ -1,0 +1,2 @@
+map: {image: map.png}
+agents: []

@@ -1,0 +1,3 @@
+map: {image: split.png}
+agents: [[2, 2]]
+tasks: {points: [[30, 10]]}
