@@ -76,9 +76,12 @@ std::set<RunKey> recover(const std::string& runs_path, const std::string& rounds
   if (!rounds.header.empty() && rounds.header != "cell," + rounds_csv_header())
     throw InputError(rounds_path, 1, 1, "its header is not this version's rounds.csv header: use another --out");
   std::string kept = "cell," + rounds_csv_header();
-  for (const std::string& row : rounds.rows)
+  bool dropped = rounds.torn || rounds.header.empty();
+  for (const std::string& row : rounds.rows) {
     if (done.count(row_key(rounds, row, rounds_path))) kept += row;
-  io::write_file_atomic(rounds_path, kept);
+    else dropped = true;
+  }
+  if (dropped) io::write_file_atomic(rounds_path, kept);
   return done;
 }
 

@@ -13,10 +13,7 @@ NearestBidder::NearestBidder(const AuctionDef& def, std::unique_ptr<TravelCost> 
     : def_(def), cost_model_(std::move(cost_model)), cache_(*cost_model_), clock_(clock) {}
 
 BidSet NearestBidder::bid(const Announcement& announcement, const AgentState& self) {
-  const auto now = [this] { return clock_ ? clock_->now_ms() : 0.0; };
-  const double t0 = now();
-  const std::int64_t calls0 = cache_.planner_calls(), hits0 = cache_.cache_hits();
-  const std::uint64_t expanded0 = cost_model_->stats().expanded_cells;
+  BidStatsProbe probe(cache_, *cost_model_, clock_);
   cache_.begin_round(self);
   std::vector<std::size_t> picks = nearest_tasks(announcement.tasks, self.position);
   // The current target stays biddable even when it left the Euclidean-nearest set: on winding
@@ -24,7 +21,7 @@ BidSet NearestBidder::bid(const Announcement& announcement, const AgentState& se
   const std::int32_t target = target_index(announcement.tasks, self);
   if (target >= 0 && std::find(picks.begin(), picks.end(), static_cast<std::size_t>(target)) == picks.end())
     picks.push_back(static_cast<std::size_t>(target));
-  const double t1 = now();
+  probe.mark();
 
   BidSet out;
   for (std::size_t i : picks) {
@@ -35,13 +32,7 @@ BidSet NearestBidder::bid(const Announcement& announcement, const AgentState& se
     out.bids.push_back(Bid{{task.id}, travel.cost + penalty});
     out.details.push_back(BidDetail{travel.cost, penalty});
   }
-  const double t2 = now();
-  out.stats.tree_nodes = static_cast<std::int64_t>(picks.size());
-  out.stats.planner_calls = cache_.planner_calls() - calls0;
-  out.stats.cache_hits = cache_.cache_hits() - hits0;
-  out.stats.expanded_cells = static_cast<std::int64_t>(cost_model_->stats().expanded_cells - expanded0);
-  out.stats.tree_ms = t1 - t0;
-  out.stats.refine_ms = t2 - t1;
+  probe.finish(out.stats, static_cast<std::int64_t>(picks.size()));
   return out;
 }
 

@@ -65,4 +65,19 @@ void SegmentCache::link(TaskId a, TaskId b) {
   partners_[b].push_back(a);
 }
 
+BidStatsProbe::BidStatsProbe(const SegmentCache& cache, const TravelCost& cost_model, StageClock* clock)
+    : cache_(cache), cost_model_(cost_model), clock_(clock), t0_(now()), calls0_(cache.planner_calls()),
+      hits0_(cache.cache_hits()), expanded0_(cost_model.stats().expanded_cells) {}
+
+void BidStatsProbe::mark() { t1_ = now(); }
+
+void BidStatsProbe::finish(BidStats& stats, std::int64_t candidates) const {
+  stats.tree_nodes = candidates;
+  stats.planner_calls = cache_.planner_calls() - calls0_;
+  stats.cache_hits = cache_.cache_hits() - hits0_;
+  stats.expanded_cells = static_cast<std::int64_t>(cost_model_.stats().expanded_cells - expanded0_);
+  stats.tree_ms = t1_ - t0_;
+  stats.refine_ms = now() - t1_;
+}
+
 }  // namespace mrta::alloc

@@ -28,23 +28,13 @@ SelectiveBidder::SelectiveBidder(const AuctionDef& def, std::unique_ptr<TravelCo
 }
 
 BidSet SelectiveBidder::bid(const Announcement& announcement, const AgentState& self) {
-  const auto now = [this] { return clock_ ? clock_->now_ms() : 0.0; };
-  const double t0 = now();
-  const std::int64_t calls0 = cache_.planner_calls(), hits0 = cache_.cache_hits();
-  const std::uint64_t expanded0 = cost_model_->stats().expanded_cells;
+  BidStatsProbe probe(cache_, *cost_model_, clock_);
   cache_.begin_round(self);
   tree_.build(announcement.tasks, self.position, def_.widths, def_.depth, target_index(announcement.tasks, self));
-  const double t1 = now();
+  probe.mark();
   const std::vector<RefinedBundle>& refined = refinement_.run(tree_, announcement.tasks, self, def_, cache_);
   BidSet out = to_bids(refined, announcement.tasks);
-  const double t2 = now();
-
-  out.stats.tree_nodes = static_cast<std::int64_t>(tree_.candidates());
-  out.stats.planner_calls = cache_.planner_calls() - calls0;
-  out.stats.cache_hits = cache_.cache_hits() - hits0;
-  out.stats.expanded_cells = static_cast<std::int64_t>(cost_model_->stats().expanded_cells - expanded0);
-  out.stats.tree_ms = t1 - t0;
-  out.stats.refine_ms = t2 - t1;
+  probe.finish(out.stats, static_cast<std::int64_t>(tree_.candidates()));
   return out;
 }
 

@@ -53,4 +53,26 @@ class SegmentCache {
   std::int64_t cache_hits_ = 0;
 };
 
+/// Counts one bidding call's work: construct it when the call starts, mark() the end of the
+/// candidate stage, finish() at the end to fill BidStats (both bidders share it).
+class BidStatsProbe {
+ public:
+  /// Starts the measurement; `clock` may be null (times read 0).
+  BidStatsProbe(const SegmentCache& cache, const TravelCost& cost_model, StageClock* clock);
+  /// Ends the candidate stage (tree generation, or the nearest-task pick).
+  void mark();
+  /// Fills the counters and stage times of `stats` for `candidates` candidate bundles.
+  void finish(BidStats& stats, std::int64_t candidates) const;
+
+ private:
+  double now() const { return clock_ ? clock_->now_ms() : 0.0; }
+
+  const SegmentCache& cache_;
+  const TravelCost& cost_model_;
+  StageClock* clock_;
+  double t0_, t1_ = 0.0;
+  std::int64_t calls0_, hits0_;
+  std::uint64_t expanded0_;
+};
+
 }  // namespace mrta::alloc
