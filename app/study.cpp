@@ -78,8 +78,10 @@ std::set<RunKey> recover(const std::string& runs_path, const std::string& rounds
   std::string kept = "cell," + rounds_csv_header();
   bool dropped = rounds.torn || rounds.header.empty();
   for (const std::string& row : rounds.rows) {
-    if (done.count(row_key(rounds, row, rounds_path))) kept += row;
-    else dropped = true;
+    if (done.count(row_key(rounds, row, rounds_path)))
+      kept += row;
+    else
+      dropped = true;
   }
   if (dropped) io::write_file_atomic(rounds_path, kept);
   return done;
@@ -244,9 +246,11 @@ int study_command(const StudyArgs& a) {
   const int threads = thread_count(a.jobs, w.jobs.size());
   if (!a.quiet)
     std::cerr << "study " << study.name << ": " << cells.size() << " cells, " << w.total << " runs, "
-              << (shard.count > 1 ? "shard " + a.shard + ", " : "") << done.size() << " already done, "
-              << w.jobs.size() << " to run on " << threads << " threads into " << out << "\n";
-  const ProgressStyle style = a.quiet ? ProgressStyle::Off : ::isatty(STDERR_FILENO) ? ProgressStyle::Bar : ProgressStyle::Lines;
+              << (shard.count > 1 ? "shard " + a.shard + ", " : "") << done.size() << " already done, " << w.jobs.size()
+              << " to run on " << threads << " threads into " << out << "\n";
+  const ProgressStyle style = a.quiet                   ? ProgressStyle::Off
+                              : ::isatty(STDERR_FILENO) ? ProgressStyle::Bar
+                                                        : ProgressStyle::Lines;
   Progress progress(w.jobs.size(), style, std::cerr);
   const std::size_t finished = run_pool(w, threads, progress);
   if (interrupted()) {

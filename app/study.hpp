@@ -9,14 +9,14 @@ namespace mrta::app {
 /// `mrtasim study FILE`: the options of the command line.
 struct StudyArgs {
   std::string file;
-  int jobs = 0;             ///< 0: all cores
-  std::string out;          ///< empty: out/<study name>
-  std::string shard;        ///< "I/N": keep work items whose index % N == I; empty: all
-  bool resume = false;      ///< skip the (cell, run) pairs already in OUT/runs.csv
+  int jobs = 0;         ///< 0: all cores
+  std::string out;      ///< empty: out/<study name>
+  std::string shard;    ///< "I/N": keep work items whose index % N == I; empty: all
+  bool resume = false;  ///< skip the (cell, run) pairs already in OUT/runs.csv
   bool quiet = false;
-  bool no_timing = false;   ///< timing columns read 0 (outputs comparable byte for byte)
-  bool no_render = false;   ///< skip the cells' snapshots and videos
-  bool list = false;        ///< print the cells and exit
+  bool no_timing = false;  ///< timing columns read 0 (outputs comparable byte for byte)
+  bool no_render = false;  ///< skip the cells' snapshots and videos
+  bool list = false;       ///< print the cells and exit
 };
 
 /// A deterministic 1/count slice of the work list.

@@ -79,7 +79,8 @@ class Reader {
     } catch (const YAML::Exception&) {
       fail(node, what + " must be an integer");
     }
-    if (v < 1 || v > kMaxRuns) fail(node, what + " must be in 1.." + std::to_string(kMaxRuns) + ", got " + std::to_string(v));
+    if (v < 1 || v > kMaxRuns)
+      fail(node, what + " must be in 1.." + std::to_string(kMaxRuns) + ", got " + std::to_string(v));
     return static_cast<int>(v);
   }
 
@@ -119,7 +120,8 @@ class Reader {
       Axis axis{name(kv.first, "axis name"), {}};
       if (axis.name == "part") fail(kv.first, "'part' is reserved for the names of parts");
       if (!kv.second.IsMap() || kv.second.size() == 0)
-        fail(kv.first, "axis '" + axis.name + "' must be a non-empty map of values, e.g. {a: {scenario: s1_map_a.yaml}}");
+        fail(kv.first,
+             "axis '" + axis.name + "' must be a non-empty map of values, e.g. {a: {scenario: s1_map_a.yaml}}");
       for (const auto& v : kv.second) {
         const std::string value = name(v.first, "value of axis '" + axis.name + "'");
         const std::string at = where + "." + axis.name + "." + value;
@@ -170,7 +172,8 @@ StudyCell make_cell(const Reader& rd, const Layer& top, const Part& part, const 
   for (const auto& [axis, value] : cell.values) cell.name += (cell.name.empty() ? "" : ",") + axis + "=" + value;
   if (cell.name.empty()) cell.name = "base";
   if (acc.scenario.empty())
-    rd.fail(acc.mark, "cell " + cell.name + " has no scenario: give `scenario:` at the top, in its part or in an axis value");
+    rd.fail(acc.mark,
+            "cell " + cell.name + " has no scenario: give `scenario:` at the top, in its part or in an axis value");
   cell.scenario = acc.scenario;
   cell.sets = acc.sets;
   cell.runs = acc.runs;
@@ -183,7 +186,8 @@ StudyCell make_cell(const Reader& rd, const Layer& top, const Part& part, const 
 void expand(const Reader& rd, const Layer& top, const Part& part, std::vector<StudyCell>& cells) {
   std::vector<std::size_t> pick(part.axes.size(), 0);
   while (true) {
-    if (cells.size() >= kMaxCells) rd.fail(part.layer.mark, "a study may have at most " + std::to_string(kMaxCells) + " cells");
+    if (cells.size() >= kMaxCells)
+      rd.fail(part.layer.mark, "a study may have at most " + std::to_string(kMaxCells) + " cells");
     cells.push_back(make_cell(rd, top, part, pick));
     std::size_t a = part.axes.size();
     while (a > 0 && ++pick[a - 1] == part.axes[a - 1].values.size()) pick[--a] = 0;

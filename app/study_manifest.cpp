@@ -34,8 +34,10 @@ std::string manifest_json(const StudyDef& study, const std::vector<LoadedCell>& 
     for (const std::string& s : c.cell->sets) j.value(s);
     j.end_array().key("runs").value(c.runs).key("scenario_name").value(d.name).key("map").value(map_stem(d));
     j.key("method").value(d.auction.method).key("depth");
-    if (d.auction.method == "selective") j.value(d.auction.depth);
-    else j.null();  // as runs.csv: the baseline has no depth
+    if (d.auction.method == "selective")
+      j.value(d.auction.depth);
+    else
+      j.null();  // as runs.csv: the baseline has no depth
     j.key("solver").value(d.auction.solver);
     j.key("seed").value(static_cast<std::uint64_t>(d.seed)).key("folder").value(cell_folder(*c.cell)).end_object();
   }

@@ -9,13 +9,17 @@ namespace mrta::app {
 std::string format_duration(double seconds) {
   const long long s = std::llround(std::max(0.0, seconds));
   char buf[32];
-  if (s < 60) std::snprintf(buf, sizeof buf, "%llds", s);
-  else if (s < 3600) std::snprintf(buf, sizeof buf, "%lldm%02llds", s / 60, s % 60);
-  else std::snprintf(buf, sizeof buf, "%lldh%02lldm", s / 3600, (s % 3600) / 60);
+  if (s < 60)
+    std::snprintf(buf, sizeof buf, "%llds", s);
+  else if (s < 3600)
+    std::snprintf(buf, sizeof buf, "%lldm%02llds", s / 60, s % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%lldh%02lldm", s / 3600, (s % 3600) / 60);
   return buf;
 }
 
-Progress::Progress(std::size_t total, ProgressStyle style, std::ostream& out) : total_(total), style_(style), out_(out) {}
+Progress::Progress(std::size_t total, ProgressStyle style, std::ostream& out)
+    : total_(total), style_(style), out_(out) {}
 
 double Progress::seconds_since(Clock::time_point t) const {
   return std::chrono::duration<double>(Clock::now() - t).count();

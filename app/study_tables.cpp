@@ -66,8 +66,10 @@ StudyTable read_study_table(const std::string& path) {
     }
     std::string line = text.substr(pos, end + 1 - pos);
     pos = end + 1;
-    if (t.header.empty()) t.header = std::move(line);
-    else t.rows.push_back(std::move(line));
+    if (t.header.empty())
+      t.header = std::move(line);
+    else
+      t.rows.push_back(std::move(line));
   }
   if (t.header.empty()) return t;
   const std::vector<std::string> names = split_csv_line(chomp(t.header));
@@ -119,9 +121,11 @@ struct ShardFolder {
 
 ShardFolder read_shard(const std::string& dir) {
   ShardFolder s{dir, read_study_table((fs::path(dir) / "runs.csv").string()),
-          read_study_table((fs::path(dir) / "rounds.csv").string()), read_manifest_cells(dir)};
-  if (s.runs.header.empty()) throw InputError((fs::path(dir) / "runs.csv").string(), "missing or empty: not a study folder");
-  if (s.rounds.header.empty()) throw InputError((fs::path(dir) / "rounds.csv").string(), "missing or empty: not a study folder");
+                read_study_table((fs::path(dir) / "rounds.csv").string()), read_manifest_cells(dir)};
+  if (s.runs.header.empty())
+    throw InputError((fs::path(dir) / "runs.csv").string(), "missing or empty: not a study folder");
+  if (s.rounds.header.empty())
+    throw InputError((fs::path(dir) / "rounds.csv").string(), "missing or empty: not a study folder");
   return s;
 }
 
@@ -131,13 +135,15 @@ void check_same(const ShardFolder& first, const ShardFolder& s) {
   if (s.rounds.header != first.rounds.header)
     throw InputError((fs::path(s.dir) / "rounds.csv").string(), "header differs from " + first.dir + "'s");
   if (s.cells != first.cells)
-    throw InputError((fs::path(s.dir) / "study.json").string(), "lists other cells than " + first.dir + ": not shards of one study");
+    throw InputError((fs::path(s.dir) / "study.json").string(),
+                     "lists other cells than " + first.dir + ": not shards of one study");
 }
 
 // Sort position of a key: the cell's index in the manifest, then the run.
 std::pair<std::size_t, int> order_of(const std::vector<std::string>& cells, const RunKey& key, const std::string& dir) {
   const auto it = std::find(cells.begin(), cells.end(), key.first);
-  if (it == cells.end()) throw InputError((fs::path(dir) / "runs.csv").string(), "cell " + key.first + " is not in study.json");
+  if (it == cells.end())
+    throw InputError((fs::path(dir) / "runs.csv").string(), "cell " + key.first + " is not in study.json");
   return {static_cast<std::size_t>(it - cells.begin()), key.second};
 }
 

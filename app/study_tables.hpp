@@ -23,7 +23,7 @@ struct StudyTable {
   std::string header;             ///< the first line with its newline; empty for a missing or empty file
   std::vector<std::string> rows;  ///< complete rows, each with its newline
   bool torn = false;
-  std::size_t run_column = 0;     ///< index of the `run` field in the header
+  std::size_t run_column = 0;  ///< index of the `run` field in the header
 };
 
 /// Reads a study table; throws mrta::InputError when it cannot be read or its header has no

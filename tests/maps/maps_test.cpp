@@ -35,6 +35,9 @@ struct MapSpec {
   std::vector<mrta::Cell> starts;
 };
 
+/// Prints a spec as its name (short ctest names).
+void PrintTo(const MapSpec& spec, std::ostream* os) { *os << spec.name; }
+
 const std::vector<MapSpec>& specs() {
   static const std::vector<MapSpec> all = {
       {"map_a", 320, 320, 0.15, 0.25, 83007, {{18, 16}, {300, 20}, {23, 293}, {291, 303}}},

@@ -34,6 +34,9 @@ struct Case {
   std::string method;
 };
 
+/// Prints a case as file/method (short ctest names).
+void PrintTo(const Case& c, std::ostream* os) { *os << c.file << "/" << c.method; }
+
 class StaticScenario : public ::testing::TestWithParam<Case> {};
 
 // Scenario 1 on every map, with the baseline and with the paper's method: all 50 tasks are

@@ -194,6 +194,7 @@ TEST(Simulation, AgentCollisionsDoNotDeadlock) {
   const RunResult r = sim->result();
   EXPECT_FALSE(r.aborted);
   EXPECT_EQ(r.tasks_completed, 30);
+  EXPECT_GT(r.replans, 0);  // agents really blocked each other and recovered
 }
 
 // Frames: a sink asking for steps 0, 3 and 8 gets exactly those, in order, with the agent where

@@ -194,6 +194,23 @@ TEST(StudyCli, ResumeFinishesThePartialStudy) {
   fs::remove_all(base);
 }
 
+// The leftovers a kill could leave: rounds rows of a run missing from runs.csv (killed
+// between its two appends) and a torn last line. --resume drops both and ends with the same
+// rows as a clean study.
+TEST(StudyCli, ResumeDropsLeftoversOfAKill) {
+  const fs::path base = scratch("leftovers");
+  const std::string study = "study " + data("tiny_study.yaml") + " --no-timing --quiet --out ";
+  ASSERT_EQ(run(study + (base / "clean").string()).status, 0);
+  ASSERT_EQ(run(study + (base / "dirty").string() + " --shard 1/2").status, 0);
+  std::ofstream(base / "dirty/rounds.csv", std::ios::app) << "variant=nearest,0,0,0,6,0,0,0,6,0,7932,6,0,1,586,optimal,exact,false,false\n";
+  std::ofstream(base / "dirty/runs.csv", std::ios::app) << "variant=nearest,small,rooms,nea";
+  ASSERT_EQ(run(study + (base / "dirty").string() + " --resume").status, 0);
+  expect_untorn(base / "dirty/runs.csv");
+  EXPECT_EQ(sorted_rows(base / "dirty/runs.csv"), sorted_rows(base / "clean/runs.csv"));
+  EXPECT_EQ(sorted_rows(base / "dirty/rounds.csv"), sorted_rows(base / "clean/rounds.csv"));
+  fs::remove_all(base);
+}
+
 // long: 2 cells x 30 runs on one thread, SIGKILLed after >= 3 rows: no torn row, rounds.csv
 // holds at most the killed run's extra rows; resumed, every run is there exactly once and
 // the rows equal an uninterrupted study's.
