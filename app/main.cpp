@@ -26,11 +26,11 @@ void add_plan(CLI::App& app, PlanArgs& a) {
 void add_run(CLI::App& app, RunArgs& a) {
   auto* c = app.add_subcommand("run", "Run a scenario and write results tables");
   c->add_option("scenario", a.scenario, "Scenario YAML")->required();
-  c->add_option("--runs", a.runs, "Number of runs (default: the scenario's)");
-  c->add_option("--seed", a.seed, "Base seed (default: the scenario's)");
+  c->add_option("--runs", a.runs, "Number of runs (default: the scenario's)")->check(CLI::Range(1, 100000));
+  c->add_option("--seed", a.seed, "Base seed (default: the scenario's)")->check(CLI::Range(0LL, 9223372036854775807LL));
   c->add_option("--out", a.out, "Output folder (default: out/<scenario name>)");
   c->add_option("--set", a.sets, "Override a key, e.g. auction.depth=6 (repeatable)");
-  c->add_option("--jobs", a.jobs, "Parallel runs (default: all cores)");
+  c->add_option("--jobs", a.jobs, "Parallel runs (default: all cores)")->check(CLI::Range(1, 1024));
   c->add_flag("--dump-rounds", a.dump_rounds, "Write rounds/run-K/round-T.json for every round");
   c->add_flag("--quiet", a.quiet, "No progress on stderr");
   c->add_flag("--no-timing", a.no_timing, "Write 0 in timing columns (byte-identical outputs)");
@@ -40,8 +40,10 @@ void add_run(CLI::App& app, RunArgs& a) {
 void add_render(CLI::App& app, RenderArgs& a) {
   auto* c = app.add_subcommand("render", "Snapshots of a single run at given steps");
   c->add_option("scenario", a.scenario, "Scenario YAML")->required();
-  c->add_option("--at", a.at, "Steps, e.g. 0,100,275,520 (default: render.snapshots)")->delimiter(',');
-  c->add_option("--run", a.run, "Run index (seed derivation)");
+  c->add_option("--at", a.at, "Steps, e.g. 0,100,275,520 (default: render.snapshots)")
+      ->delimiter(',')
+      ->check(CLI::Range(0LL, 10000000LL));
+  c->add_option("--run", a.run, "Run index (seed derivation)")->check(CLI::Range(0, 1000000));
   c->add_option("--out", a.out, "Output folder (default: out/<scenario name>)");
   c->add_option("--set", a.sets, "Override a key (repeatable)");
   c->add_flag("--video", a.video, "Also write OUT/<name>.mp4");
