@@ -195,7 +195,7 @@ TEST(Cli, InterruptKeepsFinishedRuns) {
   for (const int sig : {SIGINT, SIGTERM}) {
     const fs::path out = scratch("interrupt" + std::to_string(sig));
     const std::string exe = MRTASIM_EXE, scenario = data("small.yaml"), dir = out.string();
-    std::vector<std::string> args = {exe, "run", scenario, "--runs", "400", "--jobs", "1", "--quiet", "--out", dir};
+    std::vector<std::string> args = {exe, "run", scenario, "--runs", "100000", "--jobs", "1", "--quiet", "--out", dir};
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -217,7 +217,7 @@ TEST(Cli, InterruptKeepsFinishedRuns) {
       EXPECT_EQ(std::count(line.begin(), line.end(), ','), 22) << line;
     }
     EXPECT_GT(rows, 0);
-    EXPECT_LT(rows, 400);
+    EXPECT_LT(rows, 100000);
     for (const auto& entry : fs::directory_iterator(out))
       EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path();
     fs::remove_all(out);

@@ -2,6 +2,7 @@
 name: long
 runs: 30
 scenario: small.yaml
+set: [tasks.initial=30]   # slower runs: a wider window to kill the study in
 axes:
   variant:
     nearest: {set: [auction.method=nearest]}
