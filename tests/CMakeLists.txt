@@ -7,6 +7,7 @@ function(mrta_add_test name)
     MRTA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     MRTA_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     MRTASIM_EXE="$<TARGET_FILE:mrtasim>")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support)
   mrta_module_options(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()

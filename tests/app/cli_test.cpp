@@ -1,4 +1,6 @@
 // End-to-end tests of the mrtasim binary: exit statuses, outputs and their determinism.
+#include "cli_process.hpp"
+
 #include <gtest/gtest.h>
 
 #include <spawn.h>
@@ -18,36 +20,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Output {
-  int status = -1;
-  std::string text;  // stdout and stderr together
-};
+using mrta::testing::data;
+using mrta::testing::Output;
+using mrta::testing::run;
+using mrta::testing::slurp;
 
-Output run(const std::string& args) {
-  const std::string cmd = std::string(MRTASIM_EXE) + " " + args + " 2>&1";
-  Output out;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  while (pipe && fgets(buf.data(), buf.size(), pipe)) out.text += buf.data();
-  const int raw = pipe ? pclose(pipe) : -1;
-  out.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return out;
-}
-
-std::string data(const std::string& name) { return std::string(MRTA_TEST_DATA_DIR) + "/" + name; }
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("mrtasim-cli-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(p);
-  return p;
-}
+fs::path scratch(const std::string& name) { return mrta::testing::scratch("mrtasim-cli-", name); }
 
 // rooms.png: a straight run of 10 free cells along row 3 costs 10 in 11 cells.
 TEST(Cli, PlanPrintsCostAndLength) {

@@ -1,5 +1,7 @@
 // `mrtasim study` and `mrtasim merge` end to end: shards, merge, resume, SIGKILL, SIGINT and
 // bad study files, on 2-cell studies of a small 48x32 scenario.
+#include "cli_process.hpp"
+
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -22,36 +24,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Output {
-  int status = -1;
-  std::string text;  // stdout and stderr together
-};
+using mrta::testing::data;
+using mrta::testing::Output;
+using mrta::testing::run;
+using mrta::testing::slurp;
 
-Output run(const std::string& args) {
-  const std::string cmd = std::string(MRTASIM_EXE) + " " + args + " 2>&1";
-  Output out;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  while (pipe && fgets(buf.data(), buf.size(), pipe)) out.text += buf.data();
-  const int raw = pipe ? pclose(pipe) : -1;
-  out.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return out;
-}
-
-std::string data(const std::string& name) { return std::string(MRTA_TEST_DATA_DIR) + "/" + name; }
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("mrtasim-study-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(p);
-  return p;
-}
+fs::path scratch(const std::string& name) { return mrta::testing::scratch("mrtasim-study-", name); }
 
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
