@@ -78,6 +78,8 @@ std::string round_json(const ScenarioDef& def, const engine::RoundRecord& round)
     j.key("current_task");
     if (a.state.current_target) j.value(*a.state.current_target);
     else j.null();
+    // Issue 4: the round's pricing work of this agent (planner calls and segment cache hits).
+    j.key("planner_calls").value(a.bids.stats.planner_calls).key("cache_hits").value(a.bids.stats.cache_hits);
     j.end_object();
   }
   j.end_array().key("bids").begin_array();

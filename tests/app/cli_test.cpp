@@ -118,7 +118,7 @@ TEST(Cli, DumpRoundsShape) {
   ASSERT_EQ(run("run " + data("small.yaml") + " --runs 1 --dump-rounds --quiet --out " + out.string()).status, 0);
   const std::string j = slurp(out / "rounds" / "run-0" / "round-0.json");
   for (const char* key : {"\"time\": 0", "\"params\"", "\"reward\": 300", "\"alpha\": 0.7", "\"tasks\"", "\"agents\"",
-                          "\"current_task\": null", "\"bids\"", "\"travel_cost\"", "\"penalty\"", "\"utility\"",
+                          "\"current_task\": null", "\"planner_calls\"", "\"cache_hits\"", "\"bids\"", "\"travel_cost\"", "\"penalty\"", "\"utility\"",
                           "\"assignment\"", "\"objective\"", "\"solver\": \"exact\"", "\"status\": \"optimal\""})
     EXPECT_NE(j.find(key), std::string::npos) << key << "\n" << j.substr(0, 400);
   EXPECT_TRUE(fs::exists(out / "rounds" / "run-0" / "round-5.json"));

@@ -27,7 +27,7 @@ class NeighbourTable {
   /// Rebuilds the table for `tasks`, keeping the `keep` nearest neighbours of each task.
   void build(const std::vector<TaskInfo>& tasks, std::size_t keep);
   /// The kept neighbours of task index `i` as (task index, distance), nearest first.
-  const std::pair<std::int32_t, double>* begin(std::size_t i) const { return &entries_[i * keep_]; }
+  const std::pair<std::int32_t, double>* begin(std::size_t i) const { return entries_.data() + i * keep_; }
   /// One past the last kept neighbour of task index `i`.
   const std::pair<std::int32_t, double>* end(std::size_t i) const { return begin(i) + keep_; }
 
