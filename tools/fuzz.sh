@@ -2,7 +2,7 @@
 # Builds the libFuzzer targets (clang, -fsanitize=fuzzer,address,undefined) in build-fuzz and
 # runs each for a bounded time on a scratch copy of the committed seed corpus.
 # Usage: bash tools/fuzz.sh [seconds-per-target, default 60] [target ...]
-#   targets: fuzz_scenario fuzz_map_png (default both)
+#   targets: fuzz_scenario fuzz_map_png (default both); extra libFuzzer flags via MRTA_FUZZ_ARGS
 # Exits non-zero when a target crashes, printing the input that did it (kept under
 # build-fuzz/run/crashes/; replay with: build-fuzz/tests/fuzz/TARGET FILE).
 set -euo pipefail
@@ -52,7 +52,7 @@ for t in "${targets[@]}"; do
   rc=0
   "$build/tests/fuzz/$t" "$run/corpus-$kind" -max_total_time="$seconds" -rss_limit_mb=2048 -malloc_limit_mb=1024 \
     -timeout=10 -max_len=8192 -dict="$here/tests/fuzz/$kind.dict" -artifact_prefix="$run/crashes/$t-" \
-    -print_final_stats=1 >"$run/$t.log" 2>&1 || rc=$?
+    -print_final_stats=1 ${MRTA_FUZZ_ARGS:-} >"$run/$t.log" 2>&1 || rc=$?
   grep -E '^stat::(number_of_executed_units|peak_rss_mb)|^#[0-9]+.*DONE' "$run/$t.log" | sed "s/^/fuzz: $t: /" || true
   echo "fuzz: $t: corpus $seeds -> $(ls "$run/corpus-$kind" | wc -l) inputs"
   if [ "$rc" -ne 0 ]; then

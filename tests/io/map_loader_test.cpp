@@ -185,11 +185,13 @@ TEST(MapLoader, BadFilesAreInputErrors) {
   }
 }
 
-// A missing file and a folder are errors too, not crashes.
+// A missing file, a folder and a device are errors too, not crashes or hangs.
 TEST(MapLoader, MissingFileAndFolder) {
   TempDir dir;
   EXPECT_THAT(load_error(dir.file("nope.png")), HasSubstr("nope.png: cannot open: No such file or directory"));
-  EXPECT_THAT(load_error(dir.path().string()), HasSubstr("cannot read"));
+  EXPECT_THAT(load_error(dir.path().string()), HasSubstr("not a regular file"));
+  // A device or a pipe would block the loader: refused before it is opened.
+  EXPECT_THAT(load_error("/dev/null"), HasSubstr("/dev/null: not a regular file"));
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -118,6 +119,10 @@ void check_header(PngReader& r, const std::string& path) {
 }
 
 void open_reader(PngReader& r, const std::string& path) {
+  // A pipe or a device as a map would block or never end: only regular files are maps.
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw InputError(path, "not a regular file");
   r.file = std::fopen(path.c_str(), "rb");
   if (r.file == nullptr) throw InputError(path, std::string("cannot open: ") + std::strerror(errno));
   check_header(r, path);
