@@ -46,11 +46,30 @@ std::vector<LoadedCell> load_cells(const StudyDef& study) {
   return cells;
 }
 
-// runs.csv is the record of what finished: a run's rounds rows are appended before its runs
-// row, so after a kill the rounds rows of a run missing from runs.csv are the only possible
-// leftover, and they are dropped here.
-std::set<RunKey> recover(const std::string& runs_path, const std::string& rounds_path,
-                         const std::vector<LoadedCell>& cells) {
+// Keeps the rows of `path` (a table a run appends to before its runs.csv row) whose run is in
+// `done`, and rewrites the file when a row had to go, a line was torn or the file was missing
+// or empty (a folder from before the table existed gets its header; its kept runs have no rows).
+void keep_finished_rows(const std::string& path, const std::string& header, const std::string& name,
+                        const std::set<RunKey>& done) {
+  const StudyTable table = read_study_table(path);
+  if (!table.header.empty() && table.header != header)
+    throw InputError(path, 1, 1, "its header is not this version's " + name + " header: use another --out");
+  std::string kept = header;
+  bool dropped = table.torn || table.header.empty();
+  for (const std::string& row : table.rows) {
+    if (done.count(row_key(table, row, path)))
+      kept += row;
+    else
+      dropped = true;
+  }
+  if (dropped) io::write_file_atomic(path, kept);
+}
+
+// runs.csv is the record of what finished: a run's rounds and tasks rows are appended before
+// its runs row, so after a kill the rounds and tasks rows of a run missing from runs.csv are
+// the only possible leftover, and they are dropped here.
+std::set<RunKey> recover(const std::string& out, const std::vector<LoadedCell>& cells) {
+  const std::string runs_path = (fs::path(out) / "runs.csv").string();
   const StudyTable runs = read_study_table(runs_path);
   if (runs.header != "cell," + runs_csv_header())
     throw InputError(runs_path, 1, 1, "its header is not this version's runs.csv header: use another --out");
@@ -68,18 +87,8 @@ std::set<RunKey> recover(const std::string& runs_path, const std::string& rounds
     for (const std::string& row : runs.rows) text += row;
     io::write_file_atomic(runs_path, text);
   }
-  const StudyTable rounds = read_study_table(rounds_path);
-  if (!rounds.header.empty() && rounds.header != "cell," + rounds_csv_header())
-    throw InputError(rounds_path, 1, 1, "its header is not this version's rounds.csv header: use another --out");
-  std::string kept = "cell," + rounds_csv_header();
-  bool dropped = rounds.torn || rounds.header.empty();
-  for (const std::string& row : rounds.rows) {
-    if (done.count(row_key(rounds, row, rounds_path)))
-      kept += row;
-    else
-      dropped = true;
-  }
-  if (dropped) io::write_file_atomic(rounds_path, kept);
+  keep_finished_rows((fs::path(out) / "rounds.csv").string(), "cell," + rounds_csv_header(), "rounds.csv", done);
+  keep_finished_rows((fs::path(out) / "tasks.csv").string(), "cell," + tasks_csv_header(), "tasks.csv", done);
   return done;
 }
 
@@ -87,16 +96,16 @@ std::set<RunKey> open_output(const std::string& out, const StudyDef& study, cons
                              const StudyArgs& a) {
   io::make_dirs(out);
   const std::string runs_path = (fs::path(out) / "runs.csv").string();
-  const std::string rounds_path = (fs::path(out) / "rounds.csv").string();
   std::error_code ec;
   const bool started = fs::exists(runs_path, ec) && fs::file_size(runs_path, ec) > 0;
   if (started && !a.resume)
     throw InputError(runs_path, "already exists: use --resume to continue this study, or --out for a new folder");
   std::set<RunKey> done;
   if (started) {
-    done = recover(runs_path, rounds_path, cells);
+    done = recover(out, cells);
   } else {
-    io::write_file_atomic(rounds_path, "cell," + rounds_csv_header());
+    io::write_file_atomic((fs::path(out) / "rounds.csv").string(), "cell," + rounds_csv_header());
+    io::write_file_atomic((fs::path(out) / "tasks.csv").string(), "cell," + tasks_csv_header());
     io::write_file_atomic(runs_path, "cell," + runs_csv_header());
   }
   io::write_file_atomic((fs::path(out) / "study.json").string(), manifest_json(study, cells, !a.no_timing));
@@ -116,6 +125,7 @@ struct Workload {
   std::vector<Job> jobs;
   std::string runs_path;
   std::string rounds_path;
+  std::string tasks_path;
   std::size_t total = 0;  // (cell, run) pairs of the whole study
 };
 
@@ -140,6 +150,7 @@ Workload make_workload(const std::string& out, const std::vector<LoadedCell>& ce
   w.cells = &cells;
   w.runs_path = (fs::path(out) / "runs.csv").string();
   w.rounds_path = (fs::path(out) / "rounds.csv").string();
+  w.tasks_path = (fs::path(out) / "tasks.csv").string();
   for (std::size_t c = 0; c < cells.size(); ++c) {
     w.maps.push_back(share_maps(cells[c].scenario));
     w.requests.push_back(cell_request(out, cells[c], a));
@@ -151,13 +162,14 @@ Workload make_workload(const std::string& out, const std::vector<LoadedCell>& ce
   return w;
 }
 
-// One run, appended in two single writes: its rounds rows, then its runs row.
+// One run, appended in three single writes: its rounds rows, its tasks rows, then its runs row.
 bool run_job(const Workload& w, const Job& job) {
   const LoadedCell& c = (*w.cells)[job.cell];
   const RunRequest& req = w.requests[job.cell];
   const std::optional<RunOutput> out = run_one(c.scenario, w.maps[job.cell], req, job.run);
   if (!out) return false;
   if (!out->rounds.empty()) io::append_line(w.rounds_path, with_cell_lines(c.cell->name, out->rounds));
+  if (!out->tasks.empty()) io::append_line(w.tasks_path, with_cell_lines(c.cell->name, out->tasks));
   io::append_line(w.runs_path, with_cell(c.cell->name, runs_csv_row(c.scenario.def, job.run, out->result, req.timing)));
   return true;
 }

@@ -111,17 +111,20 @@ std::string with_cell_lines(const std::string& cell, const std::string& rows) {
 
 namespace {
 
-// One shard folder read for merging.
+// One shard folder read for merging. tasks.csv may be missing (a folder from before studies
+// wrote it): then every folder must lack it, and the merge writes none.
 struct ShardFolder {
   std::string dir;
   StudyTable runs;
   StudyTable rounds;
+  StudyTable tasks;
   std::vector<std::string> cells;
 };
 
 ShardFolder read_shard(const std::string& dir) {
   ShardFolder s{dir, read_study_table((fs::path(dir) / "runs.csv").string()),
-                read_study_table((fs::path(dir) / "rounds.csv").string()), read_manifest_cells(dir)};
+                read_study_table((fs::path(dir) / "rounds.csv").string()),
+                read_study_table((fs::path(dir) / "tasks.csv").string()), read_manifest_cells(dir)};
   if (s.runs.header.empty())
     throw InputError((fs::path(dir) / "runs.csv").string(), "missing or empty: not a study folder");
   if (s.rounds.header.empty())
@@ -134,37 +137,61 @@ void check_same(const ShardFolder& first, const ShardFolder& s) {
     throw InputError((fs::path(s.dir) / "runs.csv").string(), "header differs from " + first.dir + "'s");
   if (s.rounds.header != first.rounds.header)
     throw InputError((fs::path(s.dir) / "rounds.csv").string(), "header differs from " + first.dir + "'s");
+  if (s.tasks.header != first.tasks.header)
+    throw InputError((fs::path(s.dir) / "tasks.csv").string(),
+                     s.tasks.header.empty() || first.tasks.header.empty()
+                         ? "exists in one of " + first.dir + " and " + s.dir + " only: not shards of one version"
+                         : "header differs from " + first.dir + "'s");
   if (s.cells != first.cells)
     throw InputError((fs::path(s.dir) / "study.json").string(),
                      "lists other cells than " + first.dir + ": not shards of one study");
 }
 
 // Sort position of a key: the cell's index in the manifest, then the run.
-std::pair<std::size_t, int> order_of(const std::vector<std::string>& cells, const RunKey& key, const std::string& dir) {
+using Position = std::pair<std::size_t, int>;
+Position order_of(const std::vector<std::string>& cells, const RunKey& key, const std::string& dir) {
   const auto it = std::find(cells.begin(), cells.end(), key.first);
   if (it == cells.end())
     throw InputError((fs::path(dir) / "runs.csv").string(), "cell " + key.first + " is not in study.json");
   return {static_cast<std::size_t>(it - cells.begin()), key.second};
 }
 
-// The runs rows and their rounds rows, keyed by sort position; first folder wins on duplicates.
+// The runs rows and their rounds and tasks rows, keyed by sort position; first folder wins on
+// duplicates.
 struct Merged {
-  std::map<std::pair<std::size_t, int>, std::string> runs;
-  std::map<std::pair<std::size_t, int>, std::string> rounds;
+  std::map<Position, std::string> runs;
+  std::map<Position, std::string> rounds;
+  std::map<Position, std::string> tasks;
 };
+
+// The rows of a per-run table (rounds.csv, tasks.csv) of the runs this folder contributed,
+// in their order.
+void add_run_rows(const ShardFolder& s, const StudyTable& table, const std::string& name,
+                  const std::set<Position>& taken, std::map<Position, std::string>& into) {
+  const std::string path = (fs::path(s.dir) / name).string();
+  for (const std::string& row : table.rows) {
+    const Position at = order_of(s.cells, row_key(table, row, path), s.dir);
+    if (taken.count(at)) into[at] += row;
+  }
+}
 
 void add_shard(const ShardFolder& s, Merged& m) {
   const std::string runs_path = (fs::path(s.dir) / "runs.csv").string();
-  std::set<std::pair<std::size_t, int>> taken;
+  std::set<Position> taken;
   for (const std::string& row : s.runs.rows) {
-    const auto at = order_of(s.cells, row_key(s.runs, row, runs_path), s.dir);
+    const Position at = order_of(s.cells, row_key(s.runs, row, runs_path), s.dir);
     if (m.runs.emplace(at, row).second) taken.insert(at);
   }
-  const std::string rounds_path = (fs::path(s.dir) / "rounds.csv").string();
-  for (const std::string& row : s.rounds.rows) {
-    const auto at = order_of(s.cells, row_key(s.rounds, row, rounds_path), s.dir);
-    if (taken.count(at)) m.rounds[at] += row;  // rows of runs this folder contributed, in their order
-  }
+  add_run_rows(s, s.rounds, "rounds.csv", taken, m.rounds);
+  add_run_rows(s, s.tasks, "tasks.csv", taken, m.tasks);
+}
+
+// Writes a merged table atomically: the header, then the rows by position.
+void write_merged(const std::string& path, const std::string& header, const std::map<Position, std::string>& rows) {
+  io::AtomicFile file(path);
+  file.stream() << header;
+  for (const auto& [at, text] : rows) file.stream() << text;
+  file.commit();
 }
 
 void copy_cell_files(const std::string& dir, const std::string& out) {
@@ -189,14 +216,11 @@ std::size_t merge_study_dirs(const MergeInput& input) {
   io::make_dirs(input.out);
   for (const std::string& dir : input.dirs) copy_cell_files(dir, input.out);
   const std::string manifest = read_manifest_text(input.dirs.front());
-  io::AtomicFile runs((fs::path(input.out) / "runs.csv").string());
-  io::AtomicFile rounds((fs::path(input.out) / "rounds.csv").string());
-  runs.stream() << shards.front().runs.header;
-  for (const auto& [at, row] : m.runs) runs.stream() << row;
-  rounds.stream() << shards.front().rounds.header;
-  for (const auto& [at, rows] : m.rounds) rounds.stream() << rows;
-  runs.commit();
-  rounds.commit();
+  const ShardFolder& first = shards.front();
+  write_merged((fs::path(input.out) / "runs.csv").string(), first.runs.header, m.runs);
+  write_merged((fs::path(input.out) / "rounds.csv").string(), first.rounds.header, m.rounds);
+  if (!first.tasks.header.empty())
+    write_merged((fs::path(input.out) / "tasks.csv").string(), first.tasks.header, m.tasks);
   io::write_file_atomic((fs::path(input.out) / "study.json").string(), manifest);
   return m.runs.size();
 }

@@ -61,7 +61,7 @@ recipe_script() {
 # The merged folder against the reference, and each shard holding its share.
 check_merged() {
   local out="$1" f i total=0 n
-  for f in runs.csv rounds.csv study.json; do
+  for f in runs.csv rounds.csv tasks.csv study.json; do
     [ -f "$out/$f" ] || fail "the merge wrote no $out/$f"
     cmp "$work/reference/$f" "$out/$f" || fail "$out/$f differs from the unsharded run's $work/reference/$f"
   done
@@ -72,7 +72,7 @@ check_merged() {
     total=$((total + n))
   done
   [ "$total" -eq "$expected_runs" ] || fail "the shards ran $total runs, the study has $expected_runs"
-  echo "ok: $shards shards, $total runs; merged runs.csv, rounds.csv and study.json equal the unsharded run's"
+  echo "ok: $shards shards, $total runs; merged runs.csv, rounds.csv, tasks.csv and study.json equal the unsharded run's"
 }
 
 mkdir -p "$work"

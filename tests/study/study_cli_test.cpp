@@ -1,6 +1,7 @@
-// `mrtasim study` and `mrtasim merge` end to end: shards, merge, resume, SIGKILL, SIGINT and
-// bad study files, on 2-cell studies of a small 48x32 scenario.
+// `mrtasim study` and `mrtasim merge` end to end: shards, merge, resume, SIGKILL, SIGINT,
+// bad study files and the per-task table, on small studies of a small 48x32 scenario.
 #include "cli_process.hpp"
+#include "mrta/app/study_tables.hpp"
 
 #include <gtest/gtest.h>
 
@@ -68,7 +69,8 @@ void expect_untorn(const fs::path& table) {
   for (const std::string& l : all) EXPECT_EQ(std::count(l.begin(), l.end(), ','), commas) << l;
 }
 
-// The distinct (cell, run) keys of rounds.csv's rows (cell and run are its first two fields).
+// The distinct (cell, run) keys of rounds.csv's or tasks.csv's rows (cell and run are their
+// first two fields).
 std::map<std::string, int> round_keys(const fs::path& table) {
   std::map<std::string, int> keys;
   for (const std::string& row : sorted_rows(table)) {
@@ -144,11 +146,12 @@ TEST(StudyCli, MergedShardsEqualFullRun) {
                        " --out " + (base / "merged").string());
   ASSERT_EQ(m.status, 0) << m.text;
   EXPECT_NE(m.text.find("merged 4 runs from 3 folders"), std::string::npos) << m.text;
-  for (const char* table : {"runs.csv", "rounds.csv"})
+  for (const char* table : {"runs.csv", "rounds.csv", "tasks.csv"})
     EXPECT_EQ(sorted_rows(base / "merged" / table), sorted_rows(base / "full" / table)) << table;
   ASSERT_EQ(run("merge " + (base / "full").string() + " --out " + (base / "full_sorted").string()).status, 0);
-  EXPECT_EQ(slurp(base / "merged/runs.csv"), slurp(base / "full_sorted/runs.csv"));
-  EXPECT_EQ(slurp(base / "merged/rounds.csv"), slurp(base / "full_sorted/rounds.csv"));
+  for (const char* table : {"runs.csv", "rounds.csv", "tasks.csv"})
+    EXPECT_EQ(slurp(base / "merged" / table), slurp(base / "full_sorted" / table)) << table;
+  EXPECT_EQ(row_count(base / "merged/tasks.csv"), 4u * 12u) << "12 tasks in each of the 4 runs";
   const std::vector<std::string> merged = lines(slurp(base / "merged/runs.csv"));
   EXPECT_EQ(merged[1].rfind("variant=nearest,small,rooms,nearest,,0,", 0), 0u) << merged[1];
   EXPECT_EQ(merged[4].rfind("variant=d3,small,rooms,selective,3,1,", 0), 0u) << merged[4];
@@ -165,8 +168,8 @@ TEST(StudyCli, ResumeFinishesThePartialStudy) {
   const Output o = run("study " + data("tiny_study.yaml") + " --no-timing --resume --out " + (base / "part").string());
   ASSERT_EQ(o.status, 0) << o.text;
   EXPECT_NE(o.text.find("2 already done, 2 to run"), std::string::npos) << o.text;
-  EXPECT_EQ(sorted_rows(base / "part/runs.csv"), sorted_rows(base / "full/runs.csv"));
-  EXPECT_EQ(sorted_rows(base / "part/rounds.csv"), sorted_rows(base / "full/rounds.csv"));
+  for (const char* table : {"runs.csv", "rounds.csv", "tasks.csv"})
+    EXPECT_EQ(sorted_rows(base / "part" / table), sorted_rows(base / "full" / table)) << table;
   const Output again = run("study " + data("tiny_study.yaml") + " --resume --out " + (base / "part").string());
   EXPECT_NE(again.text.find("4 already done, 0 to run"), std::string::npos) << again.text;
   EXPECT_EQ(row_count(base / "part/runs.csv"), 4u);
@@ -183,11 +186,14 @@ TEST(StudyCli, ResumeDropsLeftoversOfAKill) {
   ASSERT_EQ(run(study + (base / "dirty").string() + " --shard 1/2").status, 0);
   std::ofstream(base / "dirty/rounds.csv", std::ios::app)
       << "variant=nearest,0,0,0,6,0,0,0,6,0,7932,6,0,1,586,optimal,exact,false,false\n";
+  std::ofstream(base / "dirty/tasks.csv", std::ios::app) << "variant=nearest,0,0,16.5,24.5,0,,43,0,false,false\n"
+                                                         << "variant=nearest,0,1,25.5";
   std::ofstream(base / "dirty/runs.csv", std::ios::app) << "variant=nearest,small,rooms,nea";
   ASSERT_EQ(run(study + (base / "dirty").string() + " --resume").status, 0);
   expect_untorn(base / "dirty/runs.csv");
-  EXPECT_EQ(sorted_rows(base / "dirty/runs.csv"), sorted_rows(base / "clean/runs.csv"));
-  EXPECT_EQ(sorted_rows(base / "dirty/rounds.csv"), sorted_rows(base / "clean/rounds.csv"));
+  expect_untorn(base / "dirty/tasks.csv");
+  for (const char* table : {"runs.csv", "rounds.csv", "tasks.csv"})
+    EXPECT_EQ(sorted_rows(base / "dirty" / table), sorted_rows(base / "clean" / table)) << table;
   fs::remove_all(base);
 }
 
@@ -215,10 +221,11 @@ TEST(StudyCli, KilledStudyResumesWithEveryRunOnce) {
   EXPECT_EQ(keys.size(), 60u);
   for (const auto& [key, n] : keys) EXPECT_EQ(n, 1) << key;
   EXPECT_EQ(round_keys(out / "rounds.csv").size(), 60u);
+  EXPECT_EQ(row_count(out / "tasks.csv"), 60u * 30u) << "each run's 30 tasks once";
   ASSERT_EQ(run("study " + data("long_study.yaml") + " --no-timing --quiet --out " + (base / "clean").string()).status,
             0);
-  EXPECT_EQ(sorted_rows(out / "runs.csv"), sorted_rows(base / "clean/runs.csv"));
-  EXPECT_EQ(sorted_rows(out / "rounds.csv"), sorted_rows(base / "clean/rounds.csv"));
+  for (const char* table : {"runs.csv", "rounds.csv", "tasks.csv"})
+    EXPECT_EQ(sorted_rows(out / table), sorted_rows(base / "clean" / table)) << table;
   fs::remove_all(base);
   fs::remove(base.string() + ".log");
 }
@@ -243,12 +250,106 @@ TEST(StudyCli, InterruptExits130WithConsistentFiles) {
   std::map<std::string, int> expected;
   for (const auto& [key, n] : keys) expected[key] = 1;
   EXPECT_EQ(round_keys(out / "rounds.csv"), expected);
+  EXPECT_EQ(round_keys(out / "tasks.csv"), expected);
   expect_untorn(out / "runs.csv");
   expect_untorn(out / "rounds.csv");
+  expect_untorn(out / "tasks.csv");
   ASSERT_EQ(run("study " + data("long_study.yaml") + " --quiet --resume --out " + out.string()).status, 0);
   EXPECT_EQ(key_counts(out / "runs.csv").size(), 60u);
   fs::remove_all(base);
   fs::remove(base.string() + ".log");
+}
+
+// A table's rows as fields by column name (header dropped), in file order.
+std::vector<std::map<std::string, std::string>> records(const fs::path& table) {
+  const std::vector<std::string> all = lines(slurp(table));
+  if (all.empty()) return {};
+  const std::vector<std::string> names = mrta::app::split_csv_line(all[0]);
+  std::vector<std::map<std::string, std::string>> out;
+  for (std::size_t i = 1; i < all.size(); ++i) {
+    const std::vector<std::string> f = mrta::app::split_csv_line(all[i]);
+    EXPECT_EQ(f.size(), names.size()) << all[i];
+    std::map<std::string, std::string> r;
+    for (std::size_t k = 0; k < std::min(f.size(), names.size()); ++k) r[names[k]] = f[k];
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+// tasks.csv of a study: per (cell, run) as many rows as runs.csv's tasks_total, the completed
+// ones as many as tasks_completed, the last completion its makespan, ids 0.. in order, and
+// each completed task done by one of the run's agents; a cell's rows (without `cell`) are
+// those `mrtasim run` writes for the cell's scenario. Static and deadline cells both.
+TEST(StudyCli, TasksTableMatchesTheRuns) {
+  const fs::path base = scratch("tasks");
+  const std::string study = "study " + data("tasks_study.yaml") + " --no-timing --quiet --jobs 2 --out ";
+  ASSERT_EQ(run(study + (base / "s").string()).status, 0);
+  EXPECT_EQ(lines(slurp(base / "s/tasks.csv"))[0],
+            "cell,run,task,x,y,arrival_step,deadline_step,completed_step,agent,expired,unreachable");
+  std::map<std::string, std::vector<std::map<std::string, std::string>>> by_run;
+  for (auto& t : records(base / "s/tasks.csv")) by_run[t["cell"] + "#" + t["run"]].push_back(t);
+  const auto runs = records(base / "s/runs.csv");
+  ASSERT_EQ(runs.size(), 8u);
+  ASSERT_EQ(by_run.size(), 8u);
+  int expired = 0, arrived = 0;
+  for (const auto& r : runs) {
+    const auto& tasks = by_run[r.at("cell") + "#" + r.at("run")];
+    ASSERT_EQ(tasks.size(), std::stoul(r.at("tasks_total"))) << r.at("cell");
+    int completed = 0, last = -1;
+    for (std::size_t i = 0; i < tasks.size(); ++i) {
+      const auto& t = tasks[i];
+      EXPECT_EQ(t.at("task"), std::to_string(i));
+      if (t.at("completed_step").empty()) {
+        EXPECT_EQ(t.at("agent"), "");
+      } else {
+        ++completed;
+        last = std::max(last, std::stoi(t.at("completed_step")));
+        EXPECT_LT(std::stoi(t.at("agent")), std::stoi(r.at("agents")));
+        if (!t.at("deadline_step").empty()) {
+          EXPECT_LE(std::stoi(t.at("completed_step")), std::stoi(t.at("deadline_step")));
+        }
+      }
+      expired += t.at("expired") == "true";
+      arrived += t.at("arrival_step") != "0";
+    }
+    EXPECT_EQ(completed, std::stoi(r.at("tasks_completed"))) << r.at("cell");
+    if (!r.at("makespan_steps").empty()) {
+      EXPECT_EQ(last, std::stoi(r.at("makespan_steps"))) << r.at("cell");
+    }
+    EXPECT_EQ(r.at("makespan_steps").empty(), r.at("cell").find("deadlines") != std::string::npos)
+        << "the static cells run to completion, the deadline cells to step 150";
+  }
+  EXPECT_GT(expired, 0);
+  EXPECT_GT(arrived, 0);
+  // The cell's own run, as `mrtasim run` writes it: the same rows after the cell column.
+  const std::string cell = "\"world=deadlines,variant=d3\",";
+  ASSERT_EQ(run("run " + data("small.yaml") + " --runs 2 --no-timing --quiet --out " + (base / "r").string() +
+                " --set 'tasks.deadline={min: 20, max: 40}' --set 'tasks.arrival={probability: 0.2, max_open: 20}'" +
+                " --set mission.max_steps=150 --set auction.depth=3")
+                .status,
+            0);
+  std::vector<std::string> own;
+  for (const std::string& row : lines(slurp(base / "s/tasks.csv")))
+    if (row.rfind(cell, 0) == 0) own.push_back(row.substr(cell.size()));
+  std::sort(own.begin(), own.end());
+  EXPECT_FALSE(own.empty());
+  EXPECT_EQ(own, sorted_rows(base / "r/tasks.csv"));
+  fs::remove_all(base);
+}
+
+// With --no-timing the tables do not depend on --jobs: one thread writes them in work-list
+// order, which is the order `merge` sorts any folder into.
+TEST(StudyCli, TasksTableIsTheSameForAnyJobs) {
+  const fs::path base = scratch("tasks-jobs");
+  const std::string study = "study " + data("tasks_study.yaml") + " --no-timing --quiet --out ";
+  ASSERT_EQ(run(study + (base / "one").string() + " --jobs 1").status, 0);
+  ASSERT_EQ(run(study + (base / "two").string() + " --jobs 2").status, 0);
+  ASSERT_EQ(run("merge " + (base / "two").string() + " --out " + (base / "sorted").string()).status, 0);
+  for (const char* table : {"runs.csv", "rounds.csv", "tasks.csv"}) {
+    EXPECT_EQ(sorted_rows(base / "one" / table), sorted_rows(base / "two" / table)) << table;
+    EXPECT_EQ(slurp(base / "one" / table), slurp(base / "sorted" / table)) << table;
+  }
+  fs::remove_all(base);
 }
 
 // Bad study files and options exit 2 with the study file's FILE:LINE:COL.
@@ -289,6 +390,11 @@ TEST(StudyCli, MergeRefusesMismatchedFolders) {
   Output o = run("merge " + (base / "a").string() + " " + (base / "b").string() + " --out " + (base / "m").string());
   EXPECT_EQ(o.status, 2) << o.text;
   EXPECT_NE(o.text.find("runs.csv: header differs"), std::string::npos) << o.text;
+  fs::copy_file(base / "a/runs.csv", base / "b/runs.csv", fs::copy_options::overwrite_existing);
+  fs::remove(base / "b/tasks.csv");
+  o = run("merge " + (base / "a").string() + " " + (base / "b").string() + " --out " + (base / "m").string());
+  EXPECT_EQ(o.status, 2) << o.text;
+  EXPECT_NE(o.text.find("tasks.csv: exists in one of"), std::string::npos) << o.text;
   o = run("merge " + (base / "nothing").string() + " --out " + (base / "m").string());
   EXPECT_EQ(o.status, 2) << o.text;
   fs::remove_all(base);

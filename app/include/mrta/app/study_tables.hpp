@@ -1,6 +1,6 @@
 #pragma once
-// The tables of a study folder (docs/outputs.md): runs.csv and rounds.csv with a leading
-// `cell` column, read back for --resume and `mrtasim merge`.
+// The tables of a study folder (docs/outputs.md): runs.csv, rounds.csv and tasks.csv with a
+// leading `cell` column, read back for --resume and `mrtasim merge`.
 #include <cstddef>
 #include <map>
 #include <set>
@@ -47,9 +47,10 @@ struct MergeInput {
   std::string out;
 };
 
-/// Writes OUT/runs.csv, OUT/rounds.csv and OUT/study.json from shard folders: rows of the
-/// same (cell, run) kept once, sorted by the manifest's cell order then run; rounds rows kept
-/// only for runs present in runs.csv. Returns the number of runs written. Throws
+/// Writes OUT/runs.csv, OUT/rounds.csv, OUT/tasks.csv (when the folders have it) and
+/// OUT/study.json from shard folders: rows of the same (cell, run) kept once, sorted by the
+/// manifest's cell order then run; rounds and tasks rows kept only for runs present in
+/// runs.csv, from the folder that gave the run. Returns the number of runs written. Throws
 /// mrta::InputError when the folders' headers or cells differ.
 std::size_t merge_study_dirs(const MergeInput& input);
 
