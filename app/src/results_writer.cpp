@@ -20,7 +20,9 @@ std::string ms(double v, bool timing) { return timing ? io::format_number(v) : "
 std::string map_stem(const ScenarioDef& def) { return std::filesystem::path(def.map.image).stem().string(); }
 
 RunsExtras runs_extras(const ScenarioDef& def) {
-  return {def.tasks.has_deadlines() || has_budgets(def.agents), !def.map.events.empty()};
+  return {.limits = def.tasks.has_deadlines() || has_budgets(def.agents),
+          .budgets = has_budgets(def.agents),
+          .map_events = !def.map.events.empty()};
 }
 
 std::string runs_csv_header(RunsExtras extras) {
@@ -29,6 +31,7 @@ std::string runs_csv_header(RunsExtras extras) {
              "steps_simulated,aborted,distance_travelled,rounds,bid_ms,solve_ms,tasks_unreachable,"
              "planner_calls,cache_hits,solver_fallbacks,liveness_rounds,replans,state_hash") +
          (extras.limits ? ",tasks_missed,agents_budget_stopped" : "") +
+         (extras.budgets ? ",agents_budget_blocked,budget_left" : "") +
          (extras.map_events ? ",map_events,agents_pushed,path_replans,tasks_cut_off" : "") + "\n";
 }
 
@@ -65,6 +68,10 @@ std::string runs_csv_row(const ScenarioDef& def, int run, const sim::RunResult& 
   if (extras.limits) {
     fields.push_back(std::to_string(r.tasks_missed));
     fields.push_back(std::to_string(r.agents_budget_stopped));
+  }
+  if (extras.budgets) {
+    fields.push_back(std::to_string(r.agents_budget_blocked));
+    fields.push_back(io::format_number(r.budget_left));
   }
   if (extras.map_events)
     for (int v : {r.map_events, r.agents_pushed, r.path_replans, r.tasks_cut_off}) fields.push_back(std::to_string(v));

@@ -113,11 +113,59 @@ TEST(Limits, AgentStopsWhenItsBudgetIsSpent) {
   EXPECT_DOUBLE_EQ(f.sim->agents()[0].position().x(), 7.5);
   EXPECT_TRUE(f.sim->agents()[0].idle());
   EXPECT_EQ(r.agents_budget_stopped, 1);
+  EXPECT_EQ(r.agents_budget_blocked, 1) << "the open task is 3 px away, nothing is left";
   EXPECT_EQ(r.tasks_completed, 0);
   EXPECT_FALSE(r.aborted);
   EXPECT_EQ(r.steps_simulated, 5);
   EXPECT_FALSE(r.makespan.has_value());
   EXPECT_TRUE(f.sim->tasks().is_open(0));
+}
+
+// One agent at (2.5, 2.5) on a free row, tasks 8, 12 and 16 px of path ahead, a budget of 13
+// px: the bundle (0, 1) is 12 px. The agent does both, is idle with 1 px left, and the last
+// task is 4 px away: blocked by its budget, though not stopped (budget left). Sent to task 0
+// alone it has 5 px left, enough for task 1: idle, but not blocked.
+TEST(Limits, AgentIdleWithUnaffordableWorkIsCountedBlocked) {
+  for (const bool both : {true, false}) {
+    ScenarioDef d = small_scenario({{2.5, 2.5}}, {{10.5, 2.5}, {14.5, 2.5}, {18.5, 2.5}});
+    d.agents[0].budget = 13.0;
+    d.mission.max_steps = 40;
+    const std::vector<TaskId> bundle = both ? std::vector<TaskId>{0, 1} : std::vector<TaskId>{0};
+    auto f = make_fake_sim(d, walled(21, 6), 1, testing::FakeParts{{}, scripted({{0, {give(0, bundle)}}})});
+    const RunResult r = f.sim->run();
+    EXPECT_TRUE(f.sim->agents()[0].idle());
+    EXPECT_EQ(r.tasks_completed, both ? 2 : 1);
+    EXPECT_EQ(r.agents_budget_stopped, 0);
+    EXPECT_EQ(r.agents_budget_blocked, both ? 1 : 0);
+    EXPECT_DOUBLE_EQ(r.budget_left, both ? 1.0 : 5.0);
+    EXPECT_FALSE(r.aborted) << "every agent idle with budgets in use ends the mission";
+  }
+}
+
+// Agents without a budget are never counted, nor is a budgeted agent with nothing left to do,
+// nor one whose only open task no path reaches; a spent agent with reachable work is.
+TEST(Limits, BlockedCountsOnlyBudgetedAgentsWithReachableWork) {
+  GridMap map = walled(30, 6);
+  for (int y = 0; y < 6; ++y) map.set_blocked({24, y}, true);  // x >= 25 is cut off
+  ScenarioDef d = small_scenario({{2.5, 2.5}, {2.5, 4.5}}, {{10.5, 2.5}, {20.5, 2.5}, {27.5, 3.5}});
+  d.tasks.allow_unreachable = true;
+  d.agents[0].budget = 8.0;  // exactly task 0, then spent; task 1 is 10 px further
+  d.mission.max_steps = 40;
+  auto f = make_fake_sim(d, map, 1, testing::FakeParts{{}, scripted({{0, {give(0, {0})}}})});
+  const RunResult r = f.sim->run();
+  EXPECT_EQ(r.tasks_completed, 1);
+  EXPECT_EQ(r.agents_budget_stopped, 1);
+  EXPECT_EQ(r.agents_budget_blocked, 1) << "agent 1 has no budget";
+  EXPECT_DOUBLE_EQ(r.budget_left, 0.0);
+
+  ScenarioDef cut = small_scenario({{2.5, 2.5}}, {{27.5, 3.5}});
+  cut.tasks.allow_unreachable = true;
+  cut.agents[0].budget = 3.0;
+  cut.mission.max_steps = 20;
+  auto g = make_fake_sim(cut, map, 1, testing::FakeParts{{}, scripted({})});
+  const RunResult rc = g.sim->run();
+  EXPECT_EQ(rc.tasks_unreachable, 1);
+  EXPECT_EQ(rc.agents_budget_blocked, 0) << "no path, so the budget is not what holds it";
 }
 
 // The agent's own bidder sees what is left of its budget; agents without one see none.

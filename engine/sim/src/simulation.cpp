@@ -203,6 +203,7 @@ void Simulation::on_completion(TaskId task, AgentId agent) {
 void Simulation::on_end(bool aborted) {
   ended_ = true;
   result_.aborted = aborted;
+  if (has_budgets(def_.agents)) result_.agents_budget_blocked = count_budget_blocked();
   for (const FrameRequest& f : frames_)
     if (f.every > 0 && last_frame_ != time_) {
       deliver_frame();
@@ -440,6 +441,42 @@ void Simulation::stop_if_spent(AgentMotion& agent) {
   if (agent.spent()) agent.clear_plan();
 }
 
+// At the end of a run with budgets: the agents with a budget that are idle while open tasks
+// remain that they know a path to, and each of those costs more travel than the agent has
+// left (the travel its bidder prices: to the centre of its start cell, then the grid path on
+// its map; within the bidders' tolerance). Straight-line distance bounds that travel from
+// below, so only the tasks within reach of it are priced until one is affordable; a path to
+// any other open task then shows that the agent has reachable work at all.
+int Simulation::count_budget_blocked() {
+  const std::vector<TaskInfo> open = pool_.open_tasks();
+  int blocked = 0;
+  for (const AgentMotion& a : agents_) {
+    const std::optional<double> left = a.budget_left();
+    if (!left || !a.idle() || open.empty()) continue;
+    TravelCost& planner = planner_for(a.id());
+    bool reachable = false;
+    bool affordable = false;
+    std::vector<Cell> far;
+    for (const TaskInfo& t : open) {
+      if (distance(a.position(), centre_of(t.cell)) > *left + kTravelTolerance) {
+        far.push_back(t.cell);
+        continue;
+      }
+      const CostResult c = planner.cost(a.start_cell(), t.cell);
+      if (!c.ok()) continue;
+      reachable = true;
+      if (a.start_offset() + c.cost <= *left + kTravelTolerance) {
+        affordable = true;
+        break;
+      }
+    }
+    for (std::size_t i = 0; !reachable && !affordable && i < far.size(); ++i)
+      reachable = planner.cost(a.start_cell(), far[i]).ok();
+    if (reachable && !affordable) ++blocked;
+  }
+  return blocked;
+}
+
 // With budgets, a round that leaves every agent idle means no agent can afford (or reach in
 // time) any open task, and none ever will: the mission ends. Without an arrival stream only.
 bool Simulation::out_of_budget() const {
@@ -469,6 +506,8 @@ RunResult Simulation::result() const {
   r.tasks_missed = pool_.expired_count();
   r.agents_budget_stopped =
       static_cast<int>(std::count_if(agents_.begin(), agents_.end(), [](const AgentMotion& a) { return a.spent(); }));
+  r.budget_left = 0.0;
+  for (const AgentMotion& a : agents_) r.budget_left += a.budget_left().value_or(0.0);
   r.steps_simulated = time_;
   r.distance_travelled = 0.0;
   for (const AgentMotion& a : agents_) r.distance_travelled += a.travelled();

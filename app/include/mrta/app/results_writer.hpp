@@ -11,6 +11,7 @@ namespace mrta::app {
 /// scenario uses it, so that the tables of every other scenario keep their shape.
 struct RunsExtras {
   bool limits = false;      ///< tasks_missed, agents_budget_stopped: deadlines or budgets
+  bool budgets = false;     ///< agents_budget_blocked, budget_left: budgets (after the limits columns)
   bool map_events = false;  ///< map_events, agents_pushed, path_replans, tasks_cut_off
 };
 /// Which extra column groups the scenario's runs.csv carries.

@@ -71,6 +71,8 @@ struct RunResult {
   int side_steps = 0;             ///< stuck agents that stepped aside to a free neighbouring cell
   int tasks_missed = 0;           ///< tasks that expired: their deadline passed before completion
   int agents_budget_stopped = 0;  ///< agents that used up their travel budget and stopped
+  int agents_budget_blocked = 0;  ///< agents idle at the end with open tasks they can reach but not afford
+  double budget_left = 0.0;       ///< travel budget left at the end, summed over the agents that have one
   int map_events = 0;             ///< map events applied
   int agents_pushed = 0;          ///< agents moved out of a cell a map event blocked
   int path_replans = 0;           ///< paths replanned because they crossed a cell known blocked
@@ -139,6 +141,7 @@ class Simulation {
   void on_expiry();
   void drop_from_bundles(TaskId task);
   void stop_if_spent(AgentMotion& agent);
+  int count_budget_blocked();
   bool out_of_budget() const;
   // Map events (map_events.cpp).
   void schedule_map_events(std::int64_t t);
