@@ -61,8 +61,9 @@ INSTANTIATE_TEST_SUITE_P(EveryMethod, BudgetBlocked, ::testing::ValuesIn(allocat
 TEST(BudgetBlockedColumns, OnlyWithBudgets) {
   ScenarioDef d = row_scenario("nearest");
   const std::string fixed = app::runs_csv_header();
-  EXPECT_EQ(app::runs_csv_header(app::runs_extras(d)),
-            fixed.substr(0, fixed.size() - 1) + ",tasks_missed,agents_budget_stopped,agents_budget_blocked,budget_left\n");
+  EXPECT_EQ(
+      app::runs_csv_header(app::runs_extras(d)),
+      fixed.substr(0, fixed.size() - 1) + ",tasks_missed,agents_budget_stopped,agents_budget_blocked,budget_left\n");
   d.agents[0].budget.reset();
   EXPECT_EQ(app::runs_csv_header(app::runs_extras(d)), fixed);
   d.tasks.point_deadlines = {50, std::nullopt, std::nullopt};

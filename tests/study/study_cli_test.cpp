@@ -176,6 +176,23 @@ TEST(StudyCli, ResumeFinishesThePartialStudy) {
   fs::remove_all(base);
 }
 
+// A folder from before studies wrote tasks.csv (shard 0/2 without the file) resumed: the
+// file gets its header and the rows of the runs of this session, which are those of a
+// clean study; the kept runs have none.
+TEST(StudyCli, ResumeOfAFolderWithoutTasksTable) {
+  const fs::path base = scratch("no-tasks");
+  const std::string study = "study " + data("tiny_study.yaml") + " --no-timing --quiet --out ";
+  ASSERT_EQ(run(study + (base / "full").string()).status, 0);
+  ASSERT_EQ(run(study + (base / "old").string() + " --shard 0/2").status, 0);
+  fs::remove(base / "old/tasks.csv");
+  ASSERT_EQ(run(study + (base / "old").string() + " --resume").status, 0);
+  EXPECT_EQ(lines(slurp(base / "old/tasks.csv"))[0], lines(slurp(base / "full/tasks.csv"))[0]);
+  ASSERT_EQ(run(study + (base / "s1").string() + " --shard 1/2").status, 0);
+  EXPECT_EQ(sorted_rows(base / "old/tasks.csv"), sorted_rows(base / "s1/tasks.csv")) << "the runs of shard 1/2 only";
+  EXPECT_EQ(sorted_rows(base / "old/runs.csv"), sorted_rows(base / "full/runs.csv"));
+  fs::remove_all(base);
+}
+
 // The leftovers a kill could leave: rounds rows of a run missing from runs.csv (killed
 // between its two appends) and a torn last line. --resume drops both and ends with the same
 // rows as a clean study.
