@@ -1,10 +1,21 @@
 # One test executable per module; data found through MRTA_TEST_DATA_DIR / MRTA_SOURCE_DIR.
 # The test sources themselves are compiled with MRTA_TEST_OPTIMIZE (the libraries they test keep
 # the build type's flags): the time of a test run is spent in the libraries, while GoogleTest's
-# macros make test files the slowest to optimise. The sanitizer build uses -O0 here.
+# macros make test files the slowest to optimise. The sanitizer build uses -O0 here. An
+# executable marked ORACLES spends its time in brute-force oracles of its own (a plain Dijkstra
+# per query, exhaustive enumeration) and is always compiled at -O1.
 set(MRTA_TEST_OPTIMIZE "-O1" CACHE STRING "Optimisation flag for the test sources only")
+# Every test source parses GoogleTest, GoogleMock and the same standard headers; precompiling
+# them once per test executable saves about a third of a test file's compile time. ccache
+# cannot cache compiles that use a precompiled header, so the default is off with a launcher.
+if(CMAKE_CXX_COMPILER_LAUNCHER)
+  set(mrta_test_pch_default OFF)
+else()
+  set(mrta_test_pch_default ON)
+endif()
+option(MRTA_TEST_PCH "Precompile the headers every test source includes" ${mrta_test_pch_default})
 function(mrta_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "ORACLES" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE
@@ -13,7 +24,16 @@ function(mrta_add_test name)
     MRTASIM_EXE="$<TARGET_FILE:mrtasim>")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support)
   mrta_module_options(${name})
-  target_compile_options(${name} PRIVATE ${MRTA_TEST_OPTIMIZE})
+  if(ARG_ORACLES)
+    # Brute-force oracles written in the test code itself: their run time is the test's own.
+    target_compile_options(${name} PRIVATE -O1)
+  else()
+    target_compile_options(${name} PRIVATE ${MRTA_TEST_OPTIMIZE})
+  endif()
+  if(MRTA_TEST_PCH)
+    target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <gmock/gmock.h> <algorithm> <filesystem>
+                              <fstream> <map> <set> <sstream> <string> <vector>)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
