@@ -1,6 +1,7 @@
 #include "mrta/app/wiring.hpp"
 
 #include "mrta/allocation/methods.hpp"
+#include "mrta/planning/field_store.hpp"
 #include "mrta/planning/planners.hpp"
 #include "mrta/planning/stoppable_travel_cost.hpp"
 
@@ -31,16 +32,23 @@ std::unique_ptr<sim::Simulation> make_simulation(const ScenarioDef& def, const S
   context.agents = static_cast<int>(def.agents.size());
   // Every planner polls the stop request before a query: a bid on a large map can spend
   // seconds building distance fields, and an interrupt must not wait for it.
-  context.cost_model = [planner = def.auction.planner, map = maps.inflated, params = def.auction.params, stop] {
-    return std::make_unique<planning::StoppableTravelCost>(planning::make_travel_cost(planner, map, params), stop);
+  // One store of distance fields for the run, shared by every planner on the inflated map
+  // (the agents' and the engine's, until a map change moves one to another map): a field
+  // is a pure function of (map, goal), built once and charged to each planner as its own.
+  planning::PlannerShared shared;
+  if (maps.share_fields) shared.fields = std::make_shared<planning::FieldStore>(maps.inflated);
+  context.cost_model = [planner = def.auction.planner, map = maps.inflated, params = def.auction.params, shared, stop] {
+    return std::make_unique<planning::StoppableTravelCost>(planning::make_travel_cost(planner, map, params, shared),
+                                                           stop);
   };
   context.clock = clock;
   context.stop = stop;
   context.threads = threads;
   parts.method = allocation::methods().at(def.auction.method).make(context);
-  parts.planner_factory = [engine_planner, stop](std::shared_ptr<const GridMap> map) -> std::unique_ptr<TravelCost> {
-    return std::make_unique<planning::StoppableTravelCost>(planning::make_travel_cost(engine_planner, std::move(map)),
-                                                           stop);
+  parts.planner_factory = [engine_planner, shared,
+                           stop](std::shared_ptr<const GridMap> map) -> std::unique_ptr<TravelCost> {
+    return std::make_unique<planning::StoppableTravelCost>(
+        planning::make_travel_cost(engine_planner, std::move(map), {}, shared), stop);
   };
   return std::make_unique<sim::Simulation>(def, seed, std::move(parts));
 }

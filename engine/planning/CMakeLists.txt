@@ -2,6 +2,7 @@ add_library(mrta_planning
   src/grid_graph.cpp
   src/astar.cpp
   src/distance_field.cpp
+  src/field_store.cpp
   src/field_travel_cost.cpp
   src/planner_registry.cpp
   src/stoppable_travel_cost.cpp

@@ -21,19 +21,8 @@ std::shared_ptr<const GridMap> map_a() {
       inflate(io::load_map_png(std::string(MRTA_SOURCE_DIR) + "/assets/maps/map_a.png"), 0.4));
 }
 
-// Queries over a few goals, revisited in a shuffled order so that dropped fields are needed again.
-struct Query {
-  Cell from, to;
-};
-std::vector<Query> queries(const GridMap& map, int goals, int count, std::uint64_t seed) {
-  const std::vector<Cell> cells = testing::free_cells(map);
-  Rng rng(seed);
-  std::vector<Cell> targets;
-  for (int g = 0; g < goals; ++g) targets.push_back(cells[rng.below(cells.size())]);
-  std::vector<Query> out;
-  for (int q = 0; q < count; ++q) out.push_back({cells[rng.below(cells.size())], targets[rng.below(targets.size())]});
-  return out;
-}
+using testing::queries;
+using testing::Query;
 
 std::size_t one_field_bytes(const std::shared_ptr<const GridMap>& map, const std::vector<Query>& qs) {
   FieldTravelCost probe(map);
@@ -133,18 +122,10 @@ TEST(FieldCache, MapChangeWithABudget) {
   const std::size_t field = one_field_bytes(map, qs);
   FieldTravelCost bounded(map, 2 * field);
   for (const Query& q : qs) bounded.cost(q.from, q.to);
-  GridMap next = *map;
-  std::vector<Cell> changed;
-  for (int y = 100; y < 140; ++y)
-    for (int x = 150; x < 160; ++x)
-      if (!next.blocked({x, y})) {
-        next.set_blocked({x, y}, true);
-        changed.push_back({x, y});
-      }
-  ASSERT_FALSE(changed.empty());
-  auto next_map = std::make_shared<const GridMap>(std::move(next));
-  bounded.update_map(MapUpdate{next_map, changed});
-  FieldTravelCost fresh(next_map);
+  const MapUpdate update = testing::block_box(*map, {150, 100}, {160, 140});
+  ASSERT_FALSE(update.changed.empty());
+  bounded.update_map(update);
+  FieldTravelCost fresh(update.map);
   for (const Query& q : qs) {
     const CostResult want = fresh.cost(q.from, q.to);
     const CostResult got = bounded.cost(q.from, q.to);

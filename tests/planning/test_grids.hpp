@@ -148,4 +148,34 @@ inline CrossCheckCounts cross_check(const std::shared_ptr<const GridMap>& map, i
   return counts;
 }
 
+/// One query of a planner.
+struct Query {
+  Cell from, to;
+};
+/// `count` queries from free cells of `map` to `goals` free goal cells, in a random order that
+/// revisits every goal (so that a cache's dropped fields are needed again).
+inline std::vector<Query> queries(const GridMap& map, int goals, int count, std::uint64_t seed) {
+  const std::vector<Cell> cells = free_cells(map);
+  Rng rng(seed);
+  std::vector<Cell> targets;
+  for (int g = 0; g < goals; ++g) targets.push_back(cells[rng.below(cells.size())]);
+  std::vector<Query> out;
+  for (int q = 0; q < count; ++q) out.push_back({cells[rng.below(cells.size())], targets[rng.below(targets.size())]});
+  return out;
+}
+
+/// The change that blocks every free cell of `map` in [lo, hi) (x and y): the new map and the
+/// cells that flipped.
+inline MapUpdate block_box(const GridMap& map, Cell lo, Cell hi) {
+  GridMap next = map;
+  std::vector<Cell> changed;
+  for (int y = lo.y; y < hi.y; ++y)
+    for (int x = lo.x; x < hi.x; ++x)
+      if (!next.blocked({x, y})) {
+        next.set_blocked({x, y}, true);
+        changed.push_back({x, y});
+      }
+  return MapUpdate{std::make_shared<const GridMap>(std::move(next)), std::move(changed)};
+}
+
 }  // namespace mrta::planning::testing

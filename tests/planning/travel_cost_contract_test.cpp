@@ -1,6 +1,7 @@
 // Contract suite: every TravelCost backend passes the same tests.
 #include "mrta/planning/astar.hpp"
 #include "mrta/planning/distance_field.hpp"
+#include "mrta/planning/field_store.hpp"
 #include "test_grids.hpp"
 
 #include <gtest/gtest.h>
@@ -16,7 +17,15 @@ class TravelCostContract : public ::testing::Test {
   static Planner make(std::shared_ptr<const GridMap> map) { return Planner(std::move(map)); }
 };
 
-using Backends = ::testing::Types<AStarTravelCost, FieldTravelCost>;
+// The field planner taking its fields from a store of its map (the other holders of the
+// store's fields play no part in the contract).
+class SharedFieldTravelCost : public FieldTravelCost {
+ public:
+  explicit SharedFieldTravelCost(std::shared_ptr<const GridMap> map)
+      : FieldTravelCost(map, 0, std::make_shared<FieldStore>(map)) {}
+};
+
+using Backends = ::testing::Types<AStarTravelCost, FieldTravelCost, SharedFieldTravelCost>;
 TYPED_TEST_SUITE(TravelCostContract, Backends);
 
 // Checks a plan end to end: status, cost bit-equal to `expected`, a legal path from `from` to

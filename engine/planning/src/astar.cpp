@@ -102,7 +102,7 @@ PlannerEntry astar_planner_entry() {
   PlannerEntry e;
   e.name = "astar";
   e.description = "one A* search per query (octile heuristic, exact grid costs)";
-  e.make = [](std::shared_ptr<const GridMap> map, const PlannerParams&) {
+  e.make = [](std::shared_ptr<const GridMap> map, const PlannerParams&, const PlannerShared&) {
     return std::make_unique<AStarTravelCost>(std::move(map));
   };
   return e;

@@ -1,15 +1,23 @@
 #include "mrta/planning/astar.hpp"
 #include "mrta/planning/distance_field.hpp"
+#include "mrta/planning/field_store.hpp"
 #include "mrta/planning/planners.hpp"
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 namespace mrta::planning {
 
-FieldTravelCost::FieldTravelCost(std::shared_ptr<const GridMap> map, std::size_t memory_budget)
-    : map_(map), graph_(std::move(map)), budget_(memory_budget) {}
+FieldTravelCost::FieldTravelCost(std::shared_ptr<const GridMap> map, std::size_t memory_budget,
+                                 std::shared_ptr<FieldStore> store)
+    : map_(std::move(map)), store_(std::move(store)), budget_(memory_budget) {
+  if (!map_) throw std::invalid_argument("FieldTravelCost: null map");
+  if (store_ && store_->map() != map_)
+    throw std::invalid_argument("FieldTravelCost: the field store is of another map instance");
+  graph_ = store_ ? store_->graph() : std::make_shared<const GridGraph>(map_);
+}
 
 FieldTravelCost::~FieldTravelCost() = default;
 
@@ -29,45 +37,53 @@ auto counted(AStarTravelCost& astar, PlannerStats& stats, const Query& query) {
 
 CostResult FieldTravelCost::cost(Cell from, Cell to) {
   ++stats_.queries;
-  if (const auto status = graph_.trivial(from, to)) return CostResult{*status, 0.0};
+  if (const auto status = graph_->trivial(from, to)) return CostResult{*status, 0.0};
   const DistanceField* f = field(to);
   if (f == nullptr) return counted(astar(), stats_, [&](AStarTravelCost& a) { return a.cost(from, to); });
-  const std::optional<MoveCount> m = f->moves(graph_.index(from));
+  const std::optional<MoveCount> m = f->moves(graph_->index(from));
   if (!m) return CostResult{PlanStatus::Unreachable, 0.0};  // not hit: same component
   return CostResult{PlanStatus::Exact, m->cost()};
 }
 
 PlanResult FieldTravelCost::plan(Cell from, Cell to) {
   ++stats_.queries;
-  if (const auto status = graph_.trivial(from, to)) return trivial_plan(*status, from);
+  if (const auto status = graph_->trivial(from, to)) return trivial_plan(*status, from);
   const DistanceField* f = field(to);
   if (f == nullptr) return counted(astar(), stats_, [&](AStarTravelCost& a) { return a.plan(from, to); });
-  const std::optional<MoveCount> m = f->moves(graph_.index(from));
+  const std::optional<MoveCount> m = f->moves(graph_->index(from));
   if (!m) return PlanResult{PlanStatus::Unreachable, 0.0, {}};
-  return PlanResult{PlanStatus::Exact, m->cost(), f->descend(graph_, from)};
+  return PlanResult{PlanStatus::Exact, m->cost(), f->descend(*graph_, from)};
 }
 
 bool FieldTravelCost::cached(Cell from, Cell to) const {
-  return graph_.trivial(from, to).has_value() || fields_.contains(graph_.index(to));
+  return graph_->trivial(from, to).has_value() || fields_.contains(graph_->index(to));
 }
 
 void FieldTravelCost::release(Cell goal) {
-  if (!graph_.map().in_bounds(goal)) return;
-  const auto it = fields_.find(graph_.index(goal));
+  if (!graph_->map().in_bounds(goal)) return;
+  const auto it = fields_.find(graph_->index(goal));
   if (it == fields_.end()) return;
-  bytes_ -= it->second.field.memory_bytes();
+  bytes_ -= it->second.field->memory_bytes();
   uses_.erase(it->second.use);
   fields_.erase(it);
 }
 
+// Leaving the store: a shared field is copied before its repair, so the other holders keep
+// theirs; the copy's labels, expanded count and storage equal the original's, so the repair
+// and its counters are those of the field the planner would have built itself.
 void FieldTravelCost::update_map(const MapUpdate& update) {
   transient_.reset();
-  GridGraph after(update.map);
+  store_.reset();
+  auto after = std::make_shared<const GridGraph>(update.map);
   bytes_ = 0;
   for (auto& [goal, c] : fields_) {
-    stats_.expanded_cells += c.field.repair(graph_, after, update.changed, scratch_);
+    if (!c.own) {
+      c.own = std::make_shared<DistanceField>(*c.field);
+      c.field = c.own;
+    }
+    stats_.expanded_cells += c.own->repair(*graph_, *after, update.changed, scratch_);
     ++stats_.repairs;
-    bytes_ += c.field.memory_bytes();  // a repair may widen a field's storage
+    bytes_ += c.own->memory_bytes();  // a repair may widen a field's storage
   }
   graph_ = std::move(after);
   map_ = update.map;
@@ -76,35 +92,43 @@ void FieldTravelCost::update_map(const MapUpdate& update) {
   peak_bytes_ = std::max(peak_bytes_, bytes_);
 }
 
+// The field of `goal`, charged as a build whether it was built here or taken from the store.
 const DistanceField* FieldTravelCost::field(Cell goal) {
   transient_.reset();
-  const std::uint32_t key = graph_.index(goal);
+  const std::uint32_t key = graph_->index(goal);
   if (const auto it = fields_.find(key); it != fields_.end()) {
     uses_.splice(uses_.begin(), uses_, it->second.use);
-    return &it->second.field;
+    return it->second.field.get();
   }
   if (!fields_fit_) return nullptr;
-  DistanceField f(graph_, goal, scratch_);
+  std::shared_ptr<DistanceField> own;
+  std::shared_ptr<const DistanceField> f = build(goal, own);
   ++stats_.searches;
-  stats_.expanded_cells += f.expanded();
-  const std::size_t bytes = f.memory_bytes();
+  stats_.expanded_cells += f->expanded();
+  const std::size_t bytes = f->memory_bytes();
   if (budget_ > 0 && bytes > budget_) {
     fields_fit_ = false;  // fields of this map do not fit: this query reads it once, then A*
-    transient_.emplace(std::move(f));
-    return &*transient_;
+    transient_ = std::move(f);
+    return transient_.get();
   }
   if (budget_ > 0) evict_to(budget_ - bytes);
   uses_.push_front(key);
-  const auto it = fields_.emplace(key, Cached{std::move(f), uses_.begin()}).first;
+  const auto it = fields_.emplace(key, Cached{std::move(f), std::move(own), uses_.begin()}).first;
   bytes_ += bytes;
   peak_bytes_ = std::max(peak_bytes_, bytes_);
-  return &it->second.field;
+  return it->second.field.get();
+}
+
+std::shared_ptr<const DistanceField> FieldTravelCost::build(Cell goal, std::shared_ptr<DistanceField>& own) {
+  if (store_) return store_->get(goal, scratch_);
+  own = std::make_shared<DistanceField>(*graph_, goal, scratch_);
+  return own;
 }
 
 void FieldTravelCost::evict_to(std::size_t bytes) {
   while (bytes_ > bytes && !uses_.empty()) {
     const auto it = fields_.find(uses_.back());
-    bytes_ -= it->second.field.memory_bytes();
+    bytes_ -= it->second.field->memory_bytes();
     fields_.erase(it);
     uses_.pop_back();
     ++evictions_;
@@ -138,10 +162,11 @@ PlannerEntry field_planner_entry() {
        "MiB of distance fields each agent keeps, least recently used dropped first (A* when none fits); "
        "0: no limit"},
   };
-  e.make = [](std::shared_ptr<const GridMap> map, const PlannerParams& params) {
+  e.make = [](std::shared_ptr<const GridMap> map, const PlannerParams& params, const PlannerShared& shared) {
     const auto it = params.find(kMemoryKey);
     const std::size_t mb = it == params.end() ? 0 : static_cast<std::size_t>(std::stoull(it->second));
-    return std::make_unique<FieldTravelCost>(std::move(map), mb * kMiB);
+    std::shared_ptr<FieldStore> store = shared.fields && shared.fields->map() == map ? shared.fields : nullptr;
+    return std::make_unique<FieldTravelCost>(std::move(map), mb * kMiB, std::move(store));
   };
   return e;
 }

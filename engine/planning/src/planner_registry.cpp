@@ -22,9 +22,9 @@ const Registry<PlannerFactory>& planners() {
 }
 
 std::unique_ptr<TravelCost> make_travel_cost(const std::string& name, std::shared_ptr<const GridMap> map,
-                                             const PlannerParams& params) {
+                                             const PlannerParams& params, const PlannerShared& shared) {
   if (!map) throw std::invalid_argument("make_travel_cost: null map");
-  return planners().at(name).make(std::move(map), params);
+  return planners().at(name).make(std::move(map), params, shared);
 }
 
 }  // namespace mrta::planning

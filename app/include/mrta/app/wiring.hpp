@@ -16,6 +16,9 @@ struct SharedMaps {
   std::shared_ptr<const GridMap> map;
   std::shared_ptr<const GridMap> inflated;
   std::vector<MapChange> changes;  ///< the scenario's map events, resolved (none: a static map)
+  /// Each run's planners share one store of distance fields (planning::FieldStore); false:
+  /// each builds its own. Outputs are the same bytes either way (docs/performance.md).
+  bool share_fields = true;
 };
 
 /// An obstacle map and its inflation by `agent_radius`, map units.

@@ -60,6 +60,7 @@ class DistanceField {
 };
 
 class AStarTravelCost;
+class FieldStore;
 
 /// TravelCost "field": a distance field per goal cell, built on first use and kept until
 /// release(goal). cost(from, to) reads the field of `to` at `from`.
@@ -69,11 +70,18 @@ class AStarTravelCost;
 /// longest ago are dropped, and built again when a query needs them. When not even one field
 /// fits, queries are answered by A* instead. Costs are the same either way; only the work
 /// counters (stats) show the difference.
+///
+/// With a FieldStore the planner takes its fields from the store instead of building them,
+/// and keeps shared pointers to them in its cache. Its stats and its budget are charged as
+/// if it had built each field itself, so every answer, counter and eviction is the same with
+/// or without a store. A map change (update_map) leaves the store: the planner repairs
+/// private copies of the fields it holds and builds its own from then on.
 class FieldTravelCost : public TravelCost {
  public:
   /// A field planner on an already inflated map; `memory_budget` bytes of fields at most,
-  /// 0: no limit.
-  explicit FieldTravelCost(std::shared_ptr<const GridMap> map, std::size_t memory_budget = 0);
+  /// 0: no limit; `store` (optional) must be a store of this very map instance.
+  explicit FieldTravelCost(std::shared_ptr<const GridMap> map, std::size_t memory_budget = 0,
+                           std::shared_ptr<FieldStore> store = nullptr);
   ~FieldTravelCost() override;
 
   /// Reads the field of `to` at `from`, building that field first if it is not cached.
@@ -99,20 +107,25 @@ class FieldTravelCost : public TravelCost {
   std::uint64_t evictions() const { return evictions_; }
   /// The budget in bytes; 0: none.
   std::size_t memory_budget() const { return budget_; }
+  /// True while fields come from a store (until the first map change).
+  bool shares_fields() const { return store_ != nullptr; }
 
  private:
   struct Cached {
-    DistanceField field;
-    std::list<std::uint32_t>::iterator use;  // its place in uses_
+    std::shared_ptr<const DistanceField> field;  // what queries read
+    std::shared_ptr<DistanceField> own;          // the same field when private (repairable); null when shared
+    std::list<std::uint32_t>::iterator use;      // its place in uses_
   };
   // The field of `goal`, cached or built (and cached within the budget); null when no field
   // fits the budget, so that the query goes to A*.
   const DistanceField* field(Cell goal);
+  std::shared_ptr<const DistanceField> build(Cell goal, std::shared_ptr<DistanceField>& own);
   void evict_to(std::size_t bytes);  // drops least recently used fields until <= bytes are held
   AStarTravelCost& astar();
 
-  std::shared_ptr<const GridMap> map_;  // the map graph_ is built on, for the fallback A*
-  GridGraph graph_;
+  std::shared_ptr<const GridMap> map_;      // the map graph_ is built on, for the fallback A*
+  std::shared_ptr<const GridGraph> graph_;  // the store's while sharing, else the planner's own
+  std::shared_ptr<FieldStore> store_;       // null: private fields
   FieldScratch scratch_;
   std::unordered_map<std::uint32_t, Cached> fields_;
   std::list<std::uint32_t> uses_;  // cached goals, most recently used first
@@ -122,7 +135,7 @@ class FieldTravelCost : public TravelCost {
   std::uint64_t evictions_ = 0;
   bool fields_fit_ = true;  // false once one field outgrew the budget: A* answers from then on
   std::unique_ptr<AStarTravelCost> astar_;
-  std::optional<DistanceField> transient_;  // a field too big to keep, for the query that built it
+  std::shared_ptr<const DistanceField> transient_;  // a field too big to keep, for the query that built it
   PlannerStats stats_;
 };
 
