@@ -191,7 +191,9 @@ TEST(FieldStore, PlannerOnAStoreEqualsAPrivateOne) {
     expect_same_run(shared, own, qs);
     EXPECT_TRUE(shared.shares_fields());
     EXPECT_LT(store->builds(), shared.stats().searches + neighbour.stats().searches);
-    if (budget == field / 2) EXPECT_EQ(shared.field_count(), 0u);
+    if (budget == field / 2) {
+      EXPECT_EQ(shared.field_count(), 0u);
+    }
   }
 }
 
