@@ -1,9 +1,10 @@
 // An interrupt ends a command promptly even in the middle of one long allocation round, not
-// only between events. data/large_team.yaml's first round (50 agents each building distance
-// fields for 500 tasks) starts about 2 s in and lasts well over a minute on a 2-core machine
-// (a binary that polls only between events took more than 60 s to stop); the signal arrives
-// 6 s in, and the command must be gone long before that round could have ended, with exit
-// status 128 + signal, an empty but complete runs.csv and no temporary file left.
+// only between events. data/large_team.yaml's first round (50 agents pricing 500 tasks at
+// D_T = 6) starts about 2 s in and takes about 10 s of CPU (over a minute on a loaded 2-core
+// machine before the agents shared their distance fields: a binary that polls only between
+// events took more than 60 s to stop); the signal arrives 6 s in, and the command must be
+// gone within 10 s, with exit status 128 + signal, an empty but complete runs.csv and no
+// temporary file left.
 #include "cli_process.hpp"
 
 #include <gtest/gtest.h>

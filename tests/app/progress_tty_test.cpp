@@ -17,8 +17,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// 50 agents bidding on 80 tasks: the first round alone takes seconds (about 6 s of CPU),
-// past the 2 s after which progress shows.
+// 50 agents bidding on 200 tasks at D_T = 6: the first round alone takes seconds (about 4 s
+// of CPU, most of it bundle pricing: the agents share their distance fields), past the 2 s
+// after which progress shows.
 std::vector<std::string> long_run_args(const fs::path& out) {
   return {MRTASIM_EXE,
           "run",
@@ -26,9 +27,7 @@ std::vector<std::string> long_run_args(const fs::path& out) {
           "--set",
           "mission.max_steps=3",
           "--set",
-          "tasks.initial=80",
-          "--set",
-          "auction.depth=2",
+          "tasks.initial=200",
           "--no-render",
           "--jobs",
           "1",
@@ -75,7 +74,7 @@ TEST(ProgressTty, RedrawnLineOnATerminal) {
   const std::size_t at = text.find("\rrun 0: step ");
   ASSERT_NE(at, std::string::npos) << text;
   EXPECT_NE(text.find("/3, tasks ", at), std::string::npos) << text;
-  EXPECT_NE(text.find("/80, ", at), std::string::npos) << text;
+  EXPECT_NE(text.find("/200, ", at), std::string::npos) << text;
   EXPECT_NE(text.find("ETA ", at), std::string::npos) << text;
   EXPECT_NE(text.find("\033[K", at), std::string::npos) << text;
   // The line is ended before the summary starts.

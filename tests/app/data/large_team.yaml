@@ -1,5 +1,5 @@
-# A large team on map A: 50 agents and 500 tasks. Its first round (one distance field
-# per task for every agent) takes seconds, so an interrupt arrives mid-round.
+# A large team on map A: 50 agents and 500 tasks. Its first round (every agent pricing
+# bundles of the tasks near it) takes seconds, so an interrupt arrives mid-round.
 name: large-team
 seed: 9
 runs: 1
