@@ -109,7 +109,7 @@ SolverDef solver_def(const AuctionDef& def, StopToken stop) {
 Coordinator::Coordinator(const AuctionDef& def, std::unique_ptr<WinnerSolver> solver, StopToken stop)
     : def_(def),
       solver_(solver ? std::move(solver) : make_solver(def.solver, solver_def(def, stop))),
-      fallback_(make_solver("exact", solver_def(def, stop))) {
+      fallback_(make_solver(fallback_solver(), solver_def(def, stop))) {
   for (std::size_t size = 0; size < kRewardTable; ++size)
     rewards_.push_back(allocation::bundle_reward(def_.reward, def_.alpha, size));
 }

@@ -1,5 +1,6 @@
-// The registered allocation methods: one line each in the list below. A method's entry
-// (name, description, parameters, telemetry columns, factory) lives in its own file.
+// The registered allocation methods: one line each in the list below, and the default (what
+// a scenario without `auction.method` runs). A method's entry (name, description, parameters,
+// telemetry columns, factory) lives in its own file.
 #include "mrta/allocation/methods.hpp"
 
 #include <stdexcept>
@@ -18,8 +19,8 @@ MRTA_ALLOCATION_METHODS(MRTA_DECLARE_ENTRY)
 
 const MethodRegistry& methods() {
 #define MRTA_ENTRY_MAKER(name) &name##_method_entry,
-  static const auto registry =
-      registry_of<MethodFactory>("allocation method", {MRTA_ALLOCATION_METHODS(MRTA_ENTRY_MAKER)});
+  static const auto registry = registry_of<MethodFactory>(
+      "allocation method", {MRTA_ALLOCATION_METHODS(MRTA_ENTRY_MAKER)}, /* the default: */ &selective_method_entry);
 #undef MRTA_ENTRY_MAKER
   return registry;
 }

@@ -11,9 +11,19 @@
 #include <numeric>
 
 namespace mrta::allocation {
+namespace {
+
+constexpr const char* kName = "nearest";
+constexpr const char* kNearestKey = "auction.nearest";  // K, the method's own key
+
+}  // namespace
 
 NearestBidder::NearestBidder(const AuctionDef& def, std::unique_ptr<TravelCost> cost_model, StageClock* clock)
-    : def_(def), cost_model_(std::move(cost_model)), cache_(*cost_model_), clock_(clock) {}
+    : def_(def),
+      nearest_(static_cast<std::size_t>(param_number(def, methods().at(kName), kNearestKey))),
+      cost_model_(std::move(cost_model)),
+      cache_(*cost_model_),
+      clock_(clock) {}
 
 BidSet NearestBidder::bid(const Announcement& announcement, const AgentState& self) {
   BidStatsProbe probe(cache_, *cost_model_, clock_);
@@ -50,7 +60,7 @@ std::vector<std::size_t> NearestBidder::nearest_tasks(const std::vector<TaskInfo
   for (std::size_t i = 0; i < tasks.size(); ++i) dist[i] = distance(position, tasks[i].position);
   std::vector<std::size_t> order(tasks.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
-  const std::size_t keep = std::min(order.size(), static_cast<std::size_t>(std::max(def_.nearest, 0)));
+  const std::size_t keep = std::min(order.size(), nearest_);
   std::partial_sort(
       order.begin(), order.begin() + static_cast<std::ptrdiff_t>(keep), order.end(),
       [&](std::size_t a, std::size_t b) { return dist[a] != dist[b] ? dist[a] < dist[b] : tasks[a].id < tasks[b].id; });
@@ -60,10 +70,10 @@ std::vector<std::size_t> NearestBidder::nearest_tasks(const std::vector<TaskInfo
 
 MethodEntry nearest_method_entry() {
   MethodEntry e;
-  e.name = "nearest";
+  e.name = kName;
   e.description = "the paper's reactive baseline: sealed single-task bids on each agent's nearest open tasks";
   e.label = "baseline";
-  e.params = {{"auction.nearest", ParamType::Integer, "6", 1, 1000, {}, "tasks each agent bids on, nearest first"}};
+  e.params = {{kNearestKey, ParamType::Integer, "6", 1, 1000, {}, "tasks each agent bids on, nearest first"}};
   for (ParamSpec& p : sealed_bid_params()) e.params.push_back(std::move(p));
   e.columns = SealedBidAuction::columns();
   e.make = [](const MethodContext& context) {

@@ -74,12 +74,12 @@ void check_budget(const BoundArgs& a) {
 // The run's agents and tasks exactly as the simulator lays them out for this seed.
 allocation::PricedReference price_run(const ScenarioDef& def, const SharedMaps& maps, std::uint64_t seed) {
   SteadyClock unused(false);
-  const auto sim = make_simulation(def, maps, seed, &unused, "field", interrupt_token());
+  const auto sim = make_simulation(def, maps, seed, &unused, {}, interrupt_token());
   std::vector<allocation::ReferenceStart> starts;
   for (const sim::AgentMotion& a : sim->agents()) starts.push_back({a.start_cell(), a.start_offset()});
   std::vector<Cell> tasks;
   for (const sim::TaskRecord& t : sim->tasks().records()) tasks.push_back(t.info.cell);
-  const auto planner = planning::make_travel_cost("field", maps.inflated);
+  const auto planner = planning::make_travel_cost(planning::planners().default_name(), maps.inflated);
   return allocation::price_reference(starts, tasks, *planner, interrupt_token());
 }
 

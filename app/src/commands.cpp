@@ -1,5 +1,7 @@
 #include "mrta/app/commands.hpp"
 
+#include "mrta/allocation/methods.hpp"
+
 #include "mrta/app/core_split.hpp"
 #include "mrta/app/output_folder.hpp"
 #include "mrta/app/peak_memory.hpp"
@@ -75,6 +77,21 @@ int plan_command(const PlanArgs& a) {
   return kExitOk;
 }
 
+namespace {
+
+// ", key value" for each parameter the method keeps under its own keys (its defaults where
+// the scenario sets none), the key without its `auction.` prefix.
+std::string own_params_text(const AuctionDef& auction) {
+  const allocation::MethodEntry& entry = allocation::methods().at(auction.method);
+  std::string out;
+  for (const ParamSpec& p : entry.params)
+    if (!io::is_common_auction_key(p.key))
+      out += ", " + p.key.substr(p.key.find('.') + 1) + " " + allocation::param_text(auction, entry, p.key);
+  return out;
+}
+
+}  // namespace
+
 int check_command(const CheckArgs& a) {
   const std::string& path = a.scenario;
   const io::Scenario s = load(path, a.sets);
@@ -103,7 +120,7 @@ int check_command(const CheckArgs& a) {
                                     : std::string("until all tasks are done"))
             << "\nauction " << d.auction.method << " every " << d.auction.period << " steps, R_t "
             << io::format_number(d.auction.reward) << ", alpha " << io::format_number(d.auction.alpha) << ", depth "
-            << d.auction.depth << ", bundles " << d.auction.bundles << ", nearest " << d.auction.nearest << ", beta "
+            << d.auction.depth << ", bundles " << d.auction.bundles << own_params_text(d.auction) << ", beta "
             << io::format_number(d.auction.beta) << ", gamma " << io::format_number(d.auction.gamma) << ", solver "
             << d.auction.solver << ", planner " << d.auction.planner << "\nruns " << d.runs << ", seed " << d.seed
             << "\nok\n";

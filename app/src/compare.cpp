@@ -92,7 +92,7 @@ std::string shown(const CompareVariant& v, const std::string& column) {
   return value.empty() ? "-" : value;
 }
 
-// "ssi" when one column tells the variants apart, "method=selective, depth=3" when several do.
+// "6" when one column tells the variants apart, "depth=6, solver=NAME" when several do.
 std::string label(const CompareVariant& v, const std::vector<std::string>& columns) {
   if (columns.size() == 1) return shown(v, columns.front());
   std::string out;

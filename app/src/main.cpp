@@ -82,7 +82,7 @@ void add_plan(CLI::App& app, Commands& commands) {
   c->add_option("--radius", a.radius, "Agent radius (px), inflates obstacles")
       ->capture_default_str()
       ->check(finite_number());
-  c->add_option("--planner", a.planner, "astar | field")->capture_default_str();
+  c->add_option("--planner", a.planner, "A planner (see methods; default: the default one)");
 }
 
 void add_check(CLI::App& app, Commands& commands) {
@@ -171,7 +171,7 @@ void add_solve(CLI::App& app, Commands& commands) {
   SolveArgs& a = declare<SolveArgs>(app, commands, "solve", "Solve a dumped round's winner determination again", c,
                                     [](const SolveArgs& args) { return solve_command(args, std::cout); });
   c->add_option("round", a.round, "Round JSON (run --dump-rounds; docs/outputs.md)")->required();
-  c->add_option("--solver", a.solver, "A winner solver (see methods)")->capture_default_str();
+  c->add_option("--solver", a.solver, "A winner solver (see methods; default: the fallback one)");
   c->add_option("--budget", a.budget, "Work units (search nodes)")->capture_default_str();
 }
 

@@ -36,11 +36,21 @@ std::string range(const ParamSpec& p) {
   return "[" + num(p.lo) + ", " + num(p.hi) + "]";
 }
 
+// " (default)" for the registry's default entry, " (fallback)" for `fallback` (if any).
 template <class Factory>
-void list_text(std::ostream& out, const Registry<Factory>& r, const std::string& title) {
+std::string role(const Registry<Factory>& r, const std::string& name, const std::string& fallback) {
+  std::string out;
+  if (name == r.default_name()) out += " (default)";
+  if (name == fallback) out += " (fallback)";
+  return out;
+}
+
+template <class Factory>
+void list_text(std::ostream& out, const Registry<Factory>& r, const std::string& title,
+               const std::string& fallback = {}) {
   out << title << ":\n";
   for (const auto& e : r.entries()) {
-    out << "  " << e.name << "  " << e.description << "\n";
+    out << "  " << e.name << "  " << e.description << role(r, e.name, fallback) << "\n";
     for (const ParamSpec& p : e.params) {
       out << "      " << p.key << " = " << p.fallback << "  (" << type_name(p);
       if (!range(p).empty()) out << " in " << range(p);
@@ -55,9 +65,11 @@ void list_text(std::ostream& out, const Registry<Factory>& r, const std::string&
 // The entries' table, then (for a non-empty `noun`) their parameters' and columns' tables,
 // each only when some entry has one.
 template <class Factory>
-void list_markdown(std::ostream& out, const Registry<Factory>& r, const std::string& title, const std::string& noun) {
+void list_markdown(std::ostream& out, const Registry<Factory>& r, const std::string& title, const std::string& noun,
+                   const std::string& fallback = {}) {
   out << "| " << title << " | what it is |\n|---|---|\n";
-  for (const auto& e : r.entries()) out << "| `" << e.name << "` | " << e.description << " |\n";
+  for (const auto& e : r.entries())
+    out << "| `" << e.name << "` | " << e.description << role(r, e.name, fallback) << " |\n";
   if (noun.empty()) return;
   const auto any = [&](auto has) { return std::any_of(r.entries().begin(), r.entries().end(), has); };
   if (any([](const auto& e) { return !e.params.empty(); })) {
@@ -82,12 +94,12 @@ std::string plugins_listing(bool markdown) {
   if (markdown) {
     list_markdown(out, allocation::methods(), "`auction.method`", "method");
     out << "\n";
-    list_markdown(out, allocation::solvers(), "`auction.solver`", "");
+    list_markdown(out, allocation::solvers(), "`auction.solver`", "", allocation::fallback_solver());
     out << "\n";
     list_markdown(out, planning::planners(), "`auction.planner`", "planner");
   } else {
     list_text(out, allocation::methods(), "allocation methods (auction.method)");
-    list_text(out, allocation::solvers(), "winner solvers (auction.solver)");
+    list_text(out, allocation::solvers(), "winner solvers (auction.solver)", allocation::fallback_solver());
     list_text(out, planning::planners(), "planners (auction.planner)");
   }
   return out.str();

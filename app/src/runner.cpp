@@ -73,7 +73,7 @@ std::optional<RunOutput> run_one(const io::Scenario& scenario, const SharedMaps&
                                  const StatusObserver& observe) {
   const ScenarioDef& def = scenario.def;
   SteadyClock clock(req.timing);
-  auto sim = make_simulation(def, maps, run_seed(def.seed, static_cast<std::uint64_t>(run)), &clock, "field",
+  auto sim = make_simulation(def, maps, run_seed(def.seed, static_cast<std::uint64_t>(run)), &clock, {},
                              interrupt_token(), std::max(req.threads, 1));
   RunSinks sinks = attach_sinks(*sim, def, scenario.map, req, run);
   RunOutput out;

@@ -57,21 +57,21 @@ RoundProgram round_program(const io::RoundFile& round) {
 }
 
 int solve_command(const SolveArgs& args, std::ostream& out) {
-  if (allocation::solvers().find(args.solver) == nullptr)
-    throw InputError("--solver", "unknown winner solver '" + args.solver +
-                                     "' (registered: " + allocation::solvers().joined_names() + ")");
+  const std::string& name = args.solver.empty() ? allocation::fallback_solver() : args.solver;
+  if (allocation::solvers().find(name) == nullptr)
+    throw InputError("--solver",
+                     "unknown winner solver '" + name + "' (registered: " + allocation::solvers().joined_names() + ")");
   if (args.budget < 0) throw InputError("--budget", "must be >= 0, got " + std::to_string(args.budget));
   const io::RoundFile round = io::read_round(args.round, interrupt_token());
   const RoundProgram program = round_program(round);
-  auto solver =
-      allocation::make_solver(args.solver, allocation::SolverDef{.budget = args.budget, .stop = interrupt_token()});
+  auto solver = allocation::make_solver(name, allocation::SolverDef{.budget = args.budget, .stop = interrupt_token()});
   const auto t0 = std::chrono::steady_clock::now();
   const allocation::SolveResult result = solver->solve(program.problem);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   out << "round: " << args.round << " (time " << round.time << "): " << round.agents.size() << " agents, "
       << round.tasks.size() << " tasks, " << round.bids.size() << " bids, " << program.problem.columns.size()
       << " columns\n";
-  out << "solver: " << args.solver << ", budget " << args.budget << "\n";
+  out << "solver: " << name << ", budget " << args.budget << "\n";
   out << "status: " << to_string(result.status) << "\n";
   out << "objective: " << io::format_number(result.objective) << "\n";
   out << "bound: " << io::format_number(result.bound) << "\n";

@@ -64,7 +64,7 @@ struct WallWorld {
   }
   std::unique_ptr<Bidder> bidder(int nearest, StageClock* clock = nullptr, bool keep_target = true) const {
     AuctionDef def;
-    def.nearest = nearest;
+    def.params["auction.nearest"] = std::to_string(nearest);
     def.keep_target = keep_target;
     return std::make_unique<NearestBidder>(def, std::make_unique<test::GridTestCost>(map), clock);
   }
@@ -154,7 +154,7 @@ TEST(NearestBidder, TiesBrokenById) {
   self.start = Cell{5, 5};
   self.position = centre_of(self.start);
   AuctionDef def;
-  def.nearest = 1;
+  def.params["auction.nearest"] = "1";
   auto bidder = std::make_unique<NearestBidder>(def, std::make_unique<test::GridTestCost>(GridMap(11, 11)), nullptr);
   const BidSet out = bidder->bid(a, self);
   ASSERT_EQ(out.bids.size(), 1u);

@@ -59,7 +59,8 @@ void check_scenario(const mrta::io::Scenario& s) {
   check(!a.widths.empty() && a.widths.size() <= 16 && a.depth >= 1 && std::size_t(a.depth) <= a.widths.size(),
         "auction.depth/widths");
   for (const int w : a.widths) check(w >= 1 && w <= 64, "auction.widths entry");
-  check(a.period >= 1 && a.bundles >= 1 && a.nearest >= 1, "auction counts");
+  check(a.period >= 1 && a.bundles >= 1, "auction counts");
+  for (const auto& [key, value] : a.params) check(!value.empty(), "a plug-in parameter");
   check(!d.mission.max_steps || (*d.mission.max_steps >= 1 && *d.mission.max_steps <= 10'000'000), "mission.max_steps");
   check(!d.tasks.arrival || (d.tasks.arrival->probability >= 0 && d.tasks.arrival->probability <= 1),
         "tasks.arrival.probability");

@@ -77,7 +77,7 @@ render: {snapshots: [0, 100, 275, 520], video: true, scale: 3, every: 2, fps: 24
   EXPECT_EQ(d.auction.widths, (std::vector<int>{6, 5, 4, 3, 3, 3, 2, 1, 1}));
   EXPECT_EQ(d.auction.depth, 8);
   EXPECT_EQ(d.auction.bundles, 1200);
-  EXPECT_EQ(d.auction.nearest, 4);
+  EXPECT_EQ(d.auction.params.at("auction.nearest"), "4");  // the method's own key
   EXPECT_DOUBLE_EQ(d.auction.beta, 0.25);
   EXPECT_DOUBLE_EQ(d.auction.gamma, 0.01);
   EXPECT_EQ(d.auction.solver, "exact");
@@ -111,8 +111,12 @@ TEST_F(ScenarioLoader, DefaultsFromScenarioDef) {
   EXPECT_EQ(s.def.auction.depth, 9);
   EXPECT_EQ(s.def.auction.bundles, 1500);
   EXPECT_DOUBLE_EQ(s.def.auction.alpha, 0.7);
+  // The plug-ins' defaults come from the registries and are written in (outputs name them).
+  EXPECT_EQ(defaults.auction.method, "");
+  EXPECT_EQ(s.def.auction.method, "selective");
   EXPECT_EQ(s.def.auction.solver, "cbc");
   EXPECT_EQ(s.def.auction.planner, "field");
+  EXPECT_TRUE(s.def.auction.params.empty());  // own keys absent: their schemas' defaults
   EXPECT_EQ(s.def.render.scale, 2);
   EXPECT_EQ(s.def.render.fps, 30);
   EXPECT_TRUE(s.def.render.step_counter);

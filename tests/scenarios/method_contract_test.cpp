@@ -213,14 +213,16 @@ TEST_P(MethodContract, ReportsOnlyDeclaredColumns) {
   sim->run();
 }
 
-// Every parameter under the method's own keys is validated by the scenario loader: a value
-// outside its range (or choices) is refused with the file, line and column of the value.
+// Every parameter under the method's own keys (its section `auction.<name>`, or a key of its
+// own directly under `auction:`) is validated by the scenario loader: a value outside its
+// range (or choices) is refused with the file, line and column of the value.
 TEST_P(MethodContract, BadParametersAreRefusedWithTheirPlace) {
   const allocation::MethodEntry& entry = allocation::methods().at(GetParam());
   const std::string prefix = "auction." + entry.name + ".";
   int checked = 0;
   for (const ParamSpec& p : entry.params) {
-    if (p.key.rfind(prefix, 0) != 0) continue;
+    if (io::is_common_auction_key(p.key)) continue;
+    const bool in_section = p.key.rfind(prefix, 0) == 0;
     std::string bad;
     if (p.type == mrta::ParamType::Choice)
       bad = "no_such_choice";
@@ -228,21 +230,22 @@ TEST_P(MethodContract, BadParametersAreRefusedWithTheirPlace) {
       bad = "maybe";
     else
       bad = "-1e9";
-    const std::string key = p.key.substr(prefix.size());
+    const std::string key = p.key.substr(in_section ? prefix.size() : std::string("auction.").size());
     const std::string text =
         "map: {image: " + std::string(MRTA_SOURCE_DIR) +
         "/tests/app/data/rooms.png}\nagents: [[3, 3]]\ntasks: {initial: 2}\nauction:\n  method: " + entry.name +
-        "\n  " + entry.name + ":\n    " + key + ": " + bad + "\n";
+        (in_section ? "\n  " + entry.name + ":\n    " : "\n  ") + key + ": " + bad + "\n";
     try {
       io::load_scenario_text(text, "contract.yaml");
       ADD_FAILURE() << p.key << " = " << bad << " was accepted";
     } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("contract.yaml:7:"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(in_section ? "contract.yaml:7:" : "contract.yaml:6:"), std::string::npos)
+          << e.what();
       EXPECT_NE(std::string(e.what()).find(p.key), std::string::npos) << e.what();
     }
     ++checked;
   }
-  if (checked == 0) GTEST_SKIP() << entry.name << " has no parameters under " << prefix;
+  if (checked == 0) GTEST_SKIP() << entry.name << " has no parameters of its own";
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryMethod, MethodContract, ::testing::ValuesIn(method_names()),

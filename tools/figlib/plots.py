@@ -23,7 +23,7 @@ STYLE = {
     "ytick.labelsize": 7, "legend.fontsize": 7, "figure.titlesize": 8, "axes.linewidth": 0.6,
     "xtick.major.width": 0.6, "ytick.major.width": 0.6, "lines.linewidth": 0.8,
     "pdf.fonttype": 42, "ps.fonttype": 42,  # TrueType in the PDF: editable text, no Type 3
-    "svg.hashsalt": "mrtasim", "image.interpolation": "nearest",
+    "svg.hashsalt": "mrtasim", "image.interpolation": "nearest",  # matplotlib's, not a plug-in name
 }
 BASELINE_COLOR = "#bdbdbd"
 OTHER_COLORS = ("#e6550d", "#31a354", "#756bb1", "#636363", "#d6616b", "#8c6d31")  # methods without a depth

@@ -115,7 +115,7 @@ def _shown(variant, column):
 
 
 def label(variant, columns):
-    """"ssi" when one column tells the variants apart, "method=selective, depth=3" when several do."""
+    """"6" when one column tells the variants apart, "depth=6, solver=NAME" when several do."""
     if len(columns) == 1:
         return _shown(variant, columns[0])
     return ", ".join(f"{c}={_shown(variant, c)}" for c in columns) or _shown(variant, "folder")

@@ -235,9 +235,15 @@ std::string read_param(const Reporter& rep, const YAML::Node& node, const ParamS
   return {};
 }
 
-// The sections `auction.<name>` of every registered method and planner (any may be present,
-// so that a study can switch methods with --set): each present key read by its schema.
+// The plug-ins' own keys directly under `auction:`, then the sections `auction.<name>` of
+// every registered method and planner (any may be present, so that a study can switch methods
+// with --set): each present key read by its schema.
 void read_method_params(const Section& auction_section, AuctionDef& auction) {
+  for (const ParamSpec* p : own_auction_params()) {
+    const std::string key = p->key.substr(p->key.find('.') + 1);  // "auction.<key>"
+    if (auction_section.has(key.c_str()))
+      auction.params[p->key] = read_param(auction_section.reporter(), auction_section.at(key.c_str()), *p);
+  }
   for (const MethodSection& m : method_sections()) {
     const std::string name(m.method);
     const Section ms = section(auction_section, name.c_str());
@@ -252,20 +258,19 @@ void read_auction(const Section& top, ScenarioDef& def) {
   const Section a = section(top, "auction");
   AuctionDef& auction = def.auction;
   auction.period = a.integer("period", 1, 100000, auction.period);
-  auction.method = a.choice("method", names_of(allocation::methods()), auction.method);
+  auction.method = a.choice("method", names_of(allocation::methods()), allocation::methods().default_name());
   auction.reward = a.real("reward", RealRange{0.0, kInf, true, false}, auction.reward);
   auction.alpha = a.real("alpha", RealRange{0.0, 1.0, true, true}, auction.alpha);
   read_tree_shape(a, auction);
   auction.tree = a.choice("tree", {"euclidean", "coupled"}, auction.tree);
   auction.bundles = a.integer("bundles", 1, 1000000, auction.bundles);
-  auction.nearest = a.integer("nearest", 1, 1000, auction.nearest);
   auction.beta = a.real("beta", RealRange{0.0, kInf}, auction.beta);
   auction.gamma = a.real("gamma", RealRange{0.0, kInf}, auction.gamma);
-  auction.solver = a.choice("solver", names_of(allocation::solvers()), auction.solver);
+  auction.solver = a.choice("solver", names_of(allocation::solvers()), allocation::solvers().default_name());
   if (a.has("solve_budget"))
     auction.solve_budget = read_int(a.reporter(), a.at("solve_budget"), a.path("solve_budget"), 0, kMaxSolveBudget);
   auction.solve_time_ms = a.real("solve_time_ms", RealRange{0.0, kMaxSolveTimeMs}, auction.solve_time_ms);
-  auction.planner = a.choice("planner", names_of(planning::planners()), auction.planner);
+  auction.planner = a.choice("planner", names_of(planning::planners()), planning::planners().default_name());
   auction.idle = a.choice("idle", {"work", "wait"}, auction.idle);
   auction.keep_target = a.boolean("keep_target", auction.keep_target);
   read_method_params(a, auction);

@@ -1,23 +1,42 @@
 #include "schema.hpp"
 
 #include "mrta/io/did_you_mean.hpp"
+#include "mrta/io/scenario_loader.hpp"
 
 #include "mrta/allocation/methods.hpp"
 #include "mrta/planning/planners.hpp"
 
+#include <algorithm>
+#include <stdexcept>
 #include <utility>
 
 namespace mrta::io {
 
 namespace {
 
+constexpr std::string_view kAuction = "auction.";
+
 struct SchemaSection {
   std::string_view path;
   std::vector<std::string_view> keys;
 };
 
-// The fixed sections, plus one section `auction.<name>` for every registered method or
-// planner with parameters under its own keys (their strings live in the immutable registry).
+// The common keys of `auction:`: the plug-ins' names, the engine's period and the parameters
+// several methods share, each read into a typed AuctionDef field (docs/extending.md).
+const std::vector<std::string_view>& common_auction_keys() {
+  static const std::vector<std::string_view> keys = {
+      "period", "method", "reward",       "alpha",         "widths",  "depth", "bundles", "beta",
+      "gamma",  "solver", "solve_budget", "solve_time_ms", "planner", "idle",  "tree",    "keep_target"};
+  return keys;
+}
+
+bool same_spec(const ParamSpec& a, const ParamSpec& b) {
+  return a.type == b.type && a.fallback == b.fallback && a.lo == b.lo && a.hi == b.hi && a.choices == b.choices;
+}
+
+// The fixed sections (the common `auction:` keys, then the plug-ins' own keys there), plus one
+// section `auction.<name>` for every registered method or planner with parameters under its
+// own keys (their strings live in the immutable registry).
 const std::vector<SchemaSection>& schema() {
   static const std::vector<SchemaSection> table = [] {
     std::vector<SchemaSection> t = {
@@ -31,14 +50,16 @@ const std::vector<SchemaSection>& schema() {
         {"tasks.arrival", {"probability", "max_open"}},
         {"tasks.deadline", {"min", "max"}},
         {"mission", {"max_steps"}},
-        {"auction",
-         {"period", "method", "reward", "alpha", "widths", "depth", "bundles", "nearest", "beta", "gamma", "solver",
-          "solve_budget", "solve_time_ms", "planner", "idle", "tree", "keep_target"}},
+        {"auction", common_auction_keys()},
         {"render", {"snapshots", "video", "scale", "every", "fps", "step_counter", "legend", "highlight"}},
     };
+    const auto auction = std::find_if(t.begin(), t.end(), [](const SchemaSection& s) { return s.path == "auction"; });
+    for (const ParamSpec* p : own_auction_params())
+      auction->keys.push_back(std::string_view(p->key).substr(kAuction.size()));
     for (const MethodSection& m : method_sections()) {
-      for (SchemaSection& sec : t)
-        if (sec.path == "auction") sec.keys.push_back(m.method);
+      if (std::find(auction->keys.begin(), auction->keys.end(), m.method) != auction->keys.end())
+        throw std::logic_error("'" + m.path + "' is both a key and the section of '" + std::string(m.method) + "'");
+      auction->keys.push_back(m.method);
       t.push_back(SchemaSection{m.path, {}});
       for (const ParamSpec* p : m.params) t.back().keys.push_back(std::string_view(p->key).substr(m.path.size() + 1));
     }
@@ -67,6 +88,43 @@ void add_sections(const Registry<Factory>& registry, std::vector<MethodSection>&
 }
 
 }  // namespace
+
+namespace {
+
+// A registry's parameters written directly under `auction:` that are not common keys; one
+// key declared by several entries must be declared alike.
+template <class Factory>
+void add_own_params(const Registry<Factory>& registry, std::vector<const ParamSpec*>& out) {
+  for (const auto& entry : registry.entries())
+    for (const ParamSpec& p : entry.params) {
+      const std::string_view key(p.key);
+      if (key.rfind(kAuction, 0) != 0 || key.find('.', kAuction.size()) != std::string_view::npos) continue;
+      if (is_common_auction_key(p.key)) continue;
+      const auto same = std::find_if(out.begin(), out.end(), [&](const ParamSpec* q) { return q->key == p.key; });
+      if (same == out.end())
+        out.push_back(&p);
+      else if (!same_spec(**same, p))
+        throw std::logic_error("'" + p.key + "' is declared twice with different types, defaults or ranges");
+    }
+}
+
+}  // namespace
+
+bool is_common_auction_key(const std::string& key) {
+  if (key.rfind(kAuction, 0) != 0) return false;
+  const std::vector<std::string_view>& keys = common_auction_keys();
+  return std::find(keys.begin(), keys.end(), std::string_view(key).substr(kAuction.size())) != keys.end();
+}
+
+const std::vector<const ParamSpec*>& own_auction_params() {
+  static const std::vector<const ParamSpec*> params = [] {
+    std::vector<const ParamSpec*> out;
+    add_own_params(allocation::methods(), out);
+    add_own_params(planning::planners(), out);
+    return out;
+  }();
+  return params;
+}
 
 const std::vector<MethodSection>& method_sections() {
   static const std::vector<MethodSection> sections = [] {

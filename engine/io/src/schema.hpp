@@ -21,6 +21,11 @@ struct MethodSection {
 /// The sections of every registered method, then planner, that has parameters under its own keys.
 const std::vector<MethodSection>& method_sections();
 
+/// The parameters registered methods and planners declare directly under `auction:` that are
+/// not common keys (`auction.<key>`, read into AuctionDef::params), once each, in
+/// registration order.
+const std::vector<const ParamSpec*>& own_auction_params();
+
 /// The keys allowed in the section at `path` ("" is the top level, "tasks.arrival" a nested
 /// section), or nullptr when `path` is not a section.
 const std::vector<std::string_view>* section_keys(std::string_view path);

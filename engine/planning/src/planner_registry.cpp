@@ -1,5 +1,6 @@
-// The registered planners: one line each in the list below. A planner's entry lives in its
-// own file.
+// The registered planners: one line each in the list below, and the default (what a scenario
+// without `auction.planner` uses, and the engine executes paths with). A planner's entry lives
+// in its own file.
 #include "mrta/planning/planners.hpp"
 
 #include <stdexcept>
@@ -16,7 +17,8 @@ MRTA_PLANNERS(MRTA_DECLARE_ENTRY)
 
 const Registry<PlannerFactory>& planners() {
 #define MRTA_ENTRY_MAKER(name) &name##_planner_entry,
-  static const auto registry = registry_of<PlannerFactory>("planner", {MRTA_PLANNERS(MRTA_ENTRY_MAKER)});
+  static const auto registry = registry_of<PlannerFactory>("planner", {MRTA_PLANNERS(MRTA_ENTRY_MAKER)},
+                                                           /* the default: */ &field_planner_entry);
 #undef MRTA_ENTRY_MAKER
   return registry;
 }

@@ -28,8 +28,8 @@ SolverDef solver_def(const AuctionDef& def, StopToken stop);
 /// mission always makes progress. RoundOutcome::liveness_rule says when it assigned a bid.
 class Coordinator {
  public:
-  /// `solver` decides winners (null: make_solver(def.solver)); when it fails, the exact
-  /// solver is used and the round says so. `stop` ends a long fallback solve.
+  /// `solver` decides winners (null: make_solver(def.solver)); when it fails, the registry's
+  /// fallback solver (fallback_solver()) is used and the round says so. `stop` ends a long fallback solve.
   Coordinator(const AuctionDef& def, std::unique_ptr<WinnerSolver> solver, StopToken stop = {});
   /// Records and returns the open tasks, sorted by id, duplicates removed.
   Announcement announce(std::int64_t time, const std::vector<TaskInfo>& open);

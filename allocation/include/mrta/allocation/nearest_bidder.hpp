@@ -8,9 +8,10 @@
 
 namespace mrta::allocation {
 
-/// Bids on the def.nearest open tasks closest to the agent by Euclidean distance (ties by
-/// id), each as a single-task bundle priced with its true travel cost plus the switching
-/// penalty; unreachable tasks get no bid. Bids come nearest first.
+/// Bids on the K open tasks closest to the agent by Euclidean distance (ties by id; K is the
+/// method's own parameter `auction.nearest` in def.params), each as a single-task bundle
+/// priced with its true travel cost plus the switching penalty; unreachable tasks get no bid.
+/// Bids come nearest first.
 class NearestBidder : public Bidder {
  public:
   /// `clock` may be null (stage times then read 0).
@@ -26,6 +27,7 @@ class NearestBidder : public Bidder {
   std::vector<std::size_t> nearest_tasks(const std::vector<TaskInfo>& tasks, const Vec2& position) const;
 
   AuctionDef def_;
+  std::size_t nearest_;  ///< K, tasks bid on per round
   std::unique_ptr<TravelCost> cost_model_;
   SegmentCache cache_;
   StageClock* clock_;

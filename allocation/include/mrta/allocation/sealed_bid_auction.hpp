@@ -2,7 +2,7 @@
 // The paper's round (Problem Formulation, stages i-iii): the coordinator announces the open
 // tasks, every agent's bidder answers once with sealed bids (task ids and one cost each), and
 // the coordinator solves the set packing with the diminishing reward. Both of the paper's
-// methods ("nearest", "selective") are this round with another bidder.
+// methods (the baseline and the selective bundle auction) are this round with another bidder.
 #include "mrta/allocation/agent_pool.hpp"
 #include "mrta/allocation/coordinator.hpp"
 #include "mrta/core/allocation_method.hpp"

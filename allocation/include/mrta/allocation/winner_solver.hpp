@@ -69,8 +69,12 @@ using SolverFactory = std::function<std::unique_ptr<WinnerSolver>(const SolverDe
 using SolverEntry = PlugEntry<SolverFactory>;
 /// The registry of winner solvers, in registration order (immutable).
 const Registry<SolverFactory>& solvers();
+/// The registered solver the coordinator falls back to when the configured one fails (and
+/// `mrtasim solve` uses by default): one that needs nothing outside this project.
+const std::string& fallback_solver();
 
-/// A registered solver by name; throws std::invalid_argument listing the registered ones.
+/// A registered solver by name (empty: the default); throws std::invalid_argument listing the
+/// registered ones.
 std::unique_ptr<WinnerSolver> make_solver(const std::string& name, const SolverDef& def = {});
 
 }  // namespace mrta::allocation

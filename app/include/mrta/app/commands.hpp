@@ -23,7 +23,7 @@ struct PlanArgs {
   std::string map;
   double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
   double radius = 0.4;
-  std::string planner = "field";
+  std::string planner;  ///< a registered planner; empty: the registry's default
 };
 int plan_command(const PlanArgs& args);
 

@@ -10,8 +10,8 @@ namespace mrta::app {
 
 /// Arguments of `mrtasim solve`.
 struct SolveArgs {
-  std::string round;                                ///< a round file (docs/outputs.md)
-  std::string solver = "exact";                     ///< a registered winner solver
+  std::string round;   ///< a round file (docs/outputs.md)
+  std::string solver;  ///< a registered winner solver; empty: the registry's fallback solver
   std::int64_t budget = mrta::kDefaultSolveBudget;  ///< work units (search nodes)
 };
 

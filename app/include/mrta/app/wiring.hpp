@@ -25,10 +25,11 @@ SharedMaps share_maps(const io::Scenario& scenario);
 
 /// A Simulation of one run: the configured allocation method (its onboard half per agent with
 /// its own private cost model, and its coordinator side) and the engine's path planner, the
-/// TravelCost named `engine_planner` (planning::make_travel_cost; the app always uses "field").
+/// TravelCost named `engine_planner` (planning::make_travel_cost; empty: the registry's default,
+/// which the app always uses).
 /// The agents' halves run on `threads` threads (MethodContext::threads; never changes results).
 std::unique_ptr<sim::Simulation> make_simulation(const ScenarioDef& def, const SharedMaps& maps, std::uint64_t seed,
-                                                 StageClock* clock, const std::string& engine_planner = "field",
+                                                 StageClock* clock, const std::string& engine_planner = {},
                                                  StopToken stop = {}, int threads = 1);
 
 }  // namespace mrta::app

@@ -24,7 +24,7 @@ enum class ParamType {
 
 /// One parameter of a plug-in: where it is written, its type, default, range and meaning.
 struct ParamSpec {
-  std::string key;                   ///< key path in a scenario, e.g. "auction.ssi.objective"
+  std::string key;                   ///< key path in a scenario, e.g. "auction.<name>.objective"
   ParamType type = ParamType::Real;  ///< how it is read
   std::string fallback;              ///< the default, as a scenario would write it
   double lo = 0.0;                   ///< Integer / Real: smallest allowed value
@@ -36,7 +36,7 @@ struct ParamSpec {
 /// One registered implementation of a plug point.
 template <class Factory>
 struct PlugEntry {
-  std::string name;                 ///< what scenarios write, e.g. "ssi"
+  std::string name;                 ///< what scenarios write (`auction.method: <name>`)
   std::string description;          ///< one line for `mrtasim methods` and the docs
   std::string label;                ///< what tables and figures call it (e.g. "baseline"); empty: its name
   std::vector<ParamSpec> params;    ///< its parameters (keys it alone reads)
@@ -49,15 +49,18 @@ struct PlugEntry {
   }
 };
 
-/// The registered implementations of one plug point, in registration order.
+/// The registered implementations of one plug point, in registration order, one of them the
+/// default (what a scenario that names none gets).
 template <class Factory>
 class Registry {
  public:
   /// `kind` names the plug point in messages, e.g. "allocation method".
   explicit Registry(std::string kind) : kind_(std::move(kind)) {}
 
-  /// Registers an entry; a second entry of the same name is a programming error.
+  /// Registers an entry; a second entry of the same name, or an empty name (which stands for
+  /// the default), is a programming error.
   void add(PlugEntry<Factory> entry) {
+    if (entry.name.empty()) throw std::logic_error("a " + kind_ + " needs a name");
     if (find(entry.name) != nullptr) throw std::logic_error(kind_ + " '" + entry.name + "' is registered twice");
     entries_.push_back(std::move(entry));
   }
@@ -67,8 +70,21 @@ class Registry {
       if (e.name == name) return &e;
     return nullptr;
   }
-  /// The entry of that name; throws std::invalid_argument listing the registered names.
+  /// Makes the registered entry `name` the default; an unknown name is a programming error.
+  void set_default(const std::string& name) {
+    if (find(name) == nullptr)
+      throw std::logic_error(kind_ + " '" + name + "' is not registered; it cannot be the default");
+    default_ = name;
+  }
+  /// The default entry's name (a registry without one is a programming error).
+  const std::string& default_name() const {
+    if (default_.empty()) throw std::logic_error("no default " + kind_ + " is registered");
+    return default_;
+  }
+  /// The entry of that name, the default for an empty name (a definition that names none);
+  /// throws std::invalid_argument listing the registered names.
   const PlugEntry<Factory>& at(const std::string& name) const {
+    if (name.empty()) return *find(default_name());
     if (const auto* e = find(name)) return *e;
     throw std::invalid_argument("unknown " + kind_ + " '" + name + "' (registered: " + joined_names() + ")");
   }
@@ -92,14 +108,21 @@ class Registry {
  private:
   std::string kind_;
   std::vector<PlugEntry<Factory>> entries_;
+  std::string default_;
 };
 
-/// A registry of `kind` holding the entries that `makers` build, in that order; for the one
-/// static registry of a plug point (`static const auto r = registry_of<F>(kind, {...});`).
+/// A registry of `kind` holding the entries that `makers` build, in that order, the one
+/// `default_maker` builds (one of `makers`) its default; for the one static registry of a
+/// plug point (`static const auto r = registry_of<F>(kind, {...}, &default_entry);`).
 template <class Factory>
-Registry<Factory> registry_of(std::string kind, std::initializer_list<PlugEntry<Factory> (*)()> makers) {
+Registry<Factory> registry_of(std::string kind, std::initializer_list<PlugEntry<Factory> (*)()> makers,
+                              PlugEntry<Factory> (*default_maker)()) {
   Registry<Factory> r(std::move(kind));
-  for (auto make : makers) r.add(make());
+  for (auto make : makers) {
+    r.add(make());
+    if (make == default_maker) r.set_default(r.entries().back().name);
+  }
+  r.default_name();  // the default must be one of `makers`
   return r;
 }
 

@@ -90,37 +90,39 @@ inline constexpr std::int64_t kMaxSolveBudget = 1000000000000;
 /// Largest `auction.solve_time_ms` a scenario may set.
 inline constexpr double kMaxSolveTimeMs = 1e9;
 
-/// `auction:` the coordinator and the bidders.
+/// `auction:` the coordinator and the bidders. The plug-ins (method, solver, planner) are
+/// named by their registries; an empty name is the registry's default, which the scenario
+/// loader writes in, so a loaded scenario always names its plug-ins.
 struct AuctionDef {
   int period = 5;                                         ///< steps between auction rounds
-  std::string method = "selective";                       ///< a registered method (`mrtasim methods`)
+  std::string method;                                     ///< a registered method (`mrtasim methods`)
   double reward = 300.0;                                  ///< R_t, reward per task (cost units = px)
   double alpha = 0.7;                                     ///< diminishing reward factor, in (0, 1)
   std::vector<int> widths = {6, 5, 4, 3, 3, 3, 2, 1, 1};  ///< K_D, candidate tree width per depth
   /// Candidate tree children: "euclidean" = the K_D Euclidean-nearest tasks (the paper's);
   /// "coupled" = the K_D nearest by true path cost, priced lazily (docs/method.md).
   std::string tree = "euclidean";
-  int depth = 9;               ///< D_T, candidate tree depth
-  int bundles = 1500;          ///< K_b, bundles priced per agent per round
-  int nearest = 6;             ///< tasks per agent in the baseline
-  double beta = 0.5;           ///< switching penalty factor
-  double gamma = 0.005;        ///< switching penalty scaling, 1/px
-  std::string solver = "cbc";  ///< a registered winner solver
+  int depth = 9;         ///< D_T, candidate tree depth
+  int bundles = 1500;    ///< K_b, bundles priced per agent per round
+  double beta = 0.5;     ///< switching penalty factor
+  double gamma = 0.005;  ///< switching penalty scaling, 1/px
+  std::string solver;    ///< a registered winner solver
   /// Work units (search nodes) a winner solver may spend per round before it returns its
   /// incumbent and gap (docs/performance.md: the default and how it was chosen).
   std::int64_t solve_budget = kDefaultSolveBudget;
   /// > 0: also end a round's winner determination after this many ms of wall time. Off by
   /// default: an answer that depends on the machine's speed is not reproducible.
   double solve_time_ms = 0.0;
-  std::string planner = "field";  ///< agents' TravelCost: a registered planner
+  std::string planner;  ///< agents' TravelCost: a registered planner
   /// Agents the optimum leaves idle: "work" = take their best leftover bid on free tasks even
   /// at utility <= 0; "wait" = stay idle unless every agent is idle (docs/method.md).
   std::string idle = "work";
   /// The agent's current target is always one of its biddable first tasks, even when it left
   /// the nearest set (docs/method.md); false = only what the nearest set holds.
   bool keep_target = true;
-  /// Parameters a method reads under its own keys (e.g. "auction.ssi.objective" -> "minimax"),
-  /// validated against the method's registered schema; absent keys take the schema's default.
+  /// Parameters a method or planner reads under its own keys (`auction.<name>.<key>`, or a
+  /// key of its own directly under `auction:`) as normalised text by key path, validated
+  /// against its registered schema; absent keys take the schema's default.
   std::map<std::string, std::string> params;
 };
 

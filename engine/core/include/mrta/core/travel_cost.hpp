@@ -41,8 +41,9 @@ struct PlannerStats {
 };
 
 /// Exact grid travel cost on one (inflated) map: 8-connected, 1 per orthogonal and sqrt(2)
-/// per diagonal move, no corner cutting. Implementations: "astar" and "field"
-/// (engine/planning, `make_travel_cost`). Not thread-safe: one instance per agent or thread.
+/// per diagonal move, no corner cutting. Implementations: the registered planners
+/// (engine/planning, `make_travel_cost`; `mrtasim methods` lists them). Not thread-safe: one
+/// instance per agent or thread.
 class TravelCost {
  public:
   virtual ~TravelCost() = default;

@@ -17,7 +17,8 @@ struct Scenario {
 };
 
 /// Loads, overrides and validates a scenario file. `overrides` are "key.path=value" strings
-/// (the command line's --set), the value parsed as YAML ("6", "[1, 2]", "cbc").
+/// (the command line's --set), the value parsed as YAML ("6", "[1, 2]", "name").
+/// Plug-ins a scenario does not name are their registries' defaults, written into `def`.
 /// Throws mrta::InputError "FILE:LINE:COL: what is wrong" for: YAML syntax, unknown keys
 /// (with a did-you-mean), wrong types, out-of-range values, a missing or bad map, a start or an
 /// explicit task off the map, in an obstacle or unreachable from every agent.
@@ -26,5 +27,10 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
 /// The same from text; `source` names it in messages and anchors relative map paths.
 Scenario load_scenario_text(const std::string& text, const std::string& source,
                             const std::vector<std::string>& overrides = {});
+
+/// True for a common key of `auction:` (a key path such as "auction.reward" that AuctionDef
+/// holds in a typed field); every other registered parameter is a plug-in's own, kept in
+/// AuctionDef::params (docs/extending.md).
+bool is_common_auction_key(const std::string& key);
 
 }  // namespace mrta::io

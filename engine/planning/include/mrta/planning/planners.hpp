@@ -21,8 +21,9 @@ using PlannerEntry = PlugEntry<PlannerFactory>;
 /// Every registered planner, in registration order (immutable).
 const Registry<PlannerFactory>& planners();
 
-/// A registered planner on an inflated map with its parameters (defaults where absent);
-/// throws std::invalid_argument for a null map or an unknown name (listing the registered ones).
+/// A registered planner (empty name: the default) on an inflated map with its parameters
+/// (defaults where absent); throws std::invalid_argument for a null map or an unknown name (listing the registered
+/// ones).
 std::unique_ptr<TravelCost> make_travel_cost(const std::string& name, std::shared_ptr<const GridMap> map,
                                              const PlannerParams& params = {});
 
