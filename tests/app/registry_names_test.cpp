@@ -3,7 +3,7 @@
 // registries (docs/extending.md). The names come from the registries themselves, so a newly
 // registered plug-in is checked too. A file is a plug-in's own when its name carries the
 // plug-in's name as one of its `_`-separated words (nearest_bidder.cpp, distance_field.hpp);
-// a registration file is one that builds a registry (`registry_of<`). A line that holds the
+// a registration file is a source file that builds a registry (calls `registry_of<`). A line that holds the
 // same word with another meaning says so with the words "not a plug-in name".
 #include "mrta/allocation/methods.hpp"
 #include "mrta/allocation/winner_solver.hpp"
@@ -61,7 +61,7 @@ TEST(RegistryNames, PluginNamesAppearOnlyInTheirOwnFilesAndTheRegistrations) {
       const std::string ext = file.extension().string();
       if (!item.is_regular_file() || (ext != ".cpp" && ext != ".hpp" && ext != ".py")) continue;
       const std::string text = testing::slurp(file.string());
-      const bool registration = text.find("registry_of<") != std::string::npos;
+      const bool registration = ext == ".cpp" && text.find("registry_of<") != std::string::npos;
       registrations += registration ? 1 : 0;
       const std::set<std::string> words = stem_words(file);
       std::istringstream lines(text);
@@ -81,7 +81,7 @@ TEST(RegistryNames, PluginNamesAppearOnlyInTheirOwnFilesAndTheRegistrations) {
       }
     }
   }
-  EXPECT_EQ(registrations, 3) << "the registration files of methods, solvers and planners";
+  EXPECT_EQ(registrations, 3) << "one registration file per plug point: methods, solvers, planners";
   for (const std::string& name : names) EXPECT_GT(in_own_files[name], 0) << name << ": its entry names it";
   std::string list;
   for (const std::string& m : misplaced) list += "\n  " + m;

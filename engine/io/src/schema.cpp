@@ -53,16 +53,20 @@ const std::vector<SchemaSection>& schema() {
         {"auction", common_auction_keys()},
         {"render", {"snapshots", "video", "scale", "every", "fps", "step_counter", "legend", "highlight"}},
     };
-    const auto auction = std::find_if(t.begin(), t.end(), [](const SchemaSection& s) { return s.path == "auction"; });
-    for (const ParamSpec* p : own_auction_params())
-      auction->keys.push_back(std::string_view(p->key).substr(kAuction.size()));
+    // New sections wait in `sections`: a push into `t` would move the `auction` keys extended here.
+    std::vector<std::string_view>& auction =
+        std::find_if(t.begin(), t.end(), [](const SchemaSection& s) { return s.path == "auction"; })->keys;
+    for (const ParamSpec* p : own_auction_params()) auction.push_back(std::string_view(p->key).substr(kAuction.size()));
+    std::vector<SchemaSection> sections;
     for (const MethodSection& m : method_sections()) {
-      if (std::find(auction->keys.begin(), auction->keys.end(), m.method) != auction->keys.end())
+      if (std::find(auction.begin(), auction.end(), m.method) != auction.end())
         throw std::logic_error("'" + m.path + "' is both a key and the section of '" + std::string(m.method) + "'");
-      auction->keys.push_back(m.method);
-      t.push_back(SchemaSection{m.path, {}});
-      for (const ParamSpec* p : m.params) t.back().keys.push_back(std::string_view(p->key).substr(m.path.size() + 1));
+      auction.push_back(m.method);
+      sections.push_back(SchemaSection{m.path, {}});
+      for (const ParamSpec* p : m.params)
+        sections.back().keys.push_back(std::string_view(p->key).substr(m.path.size() + 1));
     }
+    t.insert(t.end(), sections.begin(), sections.end());
     return t;
   }();
   return table;
