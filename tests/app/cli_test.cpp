@@ -78,6 +78,20 @@ TEST(Cli, CheckValidatesScenarios) {
   EXPECT_NE(bad.text.find("depth"), std::string::npos) << bad.text;
 }
 
+// check prints the chosen method's own parameters from its registry entry (the scenario's
+// value, else the default) and no other method's.
+TEST(Cli, CheckPrintsTheMethodsOwnParameters) {
+  const Output own = run("check " + data("small.yaml") + " --set auction.method=nearest --set auction.nearest=3");
+  ASSERT_EQ(own.status, 0) << own.text;
+  EXPECT_NE(own.text.find("auction nearest every 5 steps"), std::string::npos) << own.text;
+  EXPECT_NE(own.text.find(", bundles 100, nearest 3, beta 0.5,"), std::string::npos) << own.text;
+  const Output other = run("check " + data("small.yaml"));
+  ASSERT_EQ(other.status, 0) << other.text;
+  EXPECT_NE(other.text.find(", bundles 100, beta 0.5,"), std::string::npos) << other.text;
+  const Output section = run("check " + data("small.yaml") + " --set auction.method=ssi");
+  EXPECT_NE(section.text.find(", ssi.objective minisum, ssi.max_tasks 0,"), std::string::npos) << section.text;
+}
+
 // runs.csv has the contract columns and one row per run; every task is completed.
 TEST(Cli, RunWritesTables) {
   const fs::path out = scratch("tables");
