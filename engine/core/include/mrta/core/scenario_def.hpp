@@ -84,7 +84,7 @@ struct MissionDef {
 };
 
 /// Default of `auction.solve_budget` (docs/performance.md: how it was chosen).
-inline constexpr std::int64_t kDefaultSolveBudget = 1000000;
+inline constexpr std::int64_t kDefaultSolveBudget = 500000;
 /// Largest `auction.solve_budget` a scenario may set.
 inline constexpr std::int64_t kMaxSolveBudget = 1000000000000;
 /// Largest `auction.solve_time_ms` a scenario may set.

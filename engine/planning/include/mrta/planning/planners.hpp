@@ -16,7 +16,7 @@ namespace mrta::planning {
 using PlannerParams = std::map<std::string, std::string>;
 class FieldStore;
 /// What the planners of one run may share (each part optional): a planner uses a part only
-/// when it fits, e.g. "field" uses `fields` only when it plans on the store's own map.
+/// when it fits, e.g. a field planner uses `fields` only when it plans on the store's own map.
 struct PlannerShared {
   std::shared_ptr<FieldStore> fields;  ///< the run's distance fields of one map
 };
