@@ -124,6 +124,9 @@ class FakeMethod : public AllocationMethod {
   StageClock* clock_;
 };
 
+/// An assignment of `tasks` to `agent`, as a script hands it out.
+inline Assignment give(AgentId agent, std::vector<TaskId> tasks) { return Assignment{agent, std::move(tasks), 0}; }
+
 /// An AllocateScript that hands out `plan[time]` in the round at `time` and no assignment in
 /// other rounds (so every agent keeps the bundle it has).
 inline AllocateScript scripted(std::map<std::int64_t, std::vector<Assignment>> plan) {

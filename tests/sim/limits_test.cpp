@@ -13,6 +13,7 @@
 namespace mrta::sim {
 namespace {
 
+using testing::give;
 using testing::make_fake_sim;
 using testing::make_greedy_sim;
 using testing::random_scenario;
@@ -20,8 +21,6 @@ using testing::rooms;
 using testing::scripted;
 using testing::small_scenario;
 using testing::walled;
-
-Assignment give(AgentId agent, std::vector<TaskId> tasks) { return Assignment{agent, std::move(tasks), 0}; }
 
 // The conversion: a task 8 px of path ahead of an agent starting at step 0 is done at step 8;
 // 7.2 px at step 8 too (its waypoint is passed in step 7); 0 px at step 1; and a path that is

@@ -20,6 +20,7 @@ using testing::CallLog;
 using testing::cheapest_first;
 using testing::FakeParts;
 using testing::FakeSim;
+using testing::give;
 using testing::make_fake_sim;
 using testing::make_greedy_sim;
 using testing::random_scenario;
@@ -27,9 +28,6 @@ using testing::rooms;
 using testing::scripted;
 using testing::small_scenario;
 using testing::walled;
-
-/// An assignment of `tasks` to `agent`, as a script hands it out.
-Assignment give(AgentId agent, std::vector<TaskId> tasks) { return Assignment{agent, std::move(tasks), 0}; }
 
 /// A frame sink that keeps the step and the first agent's position of every frame.
 struct FrameRecorder : FrameSink {
