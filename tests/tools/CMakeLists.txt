@@ -14,3 +14,7 @@ add_test(NAME tools_scale_table
          COMMAND ${MRTA_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scale_table_test.py
                  --mrtasim $<TARGET_FILE:mrtasim>)
 set_tests_properties(tools_scale_table PROPERTIES TIMEOUT 300)
+# tools/bound_ratios.py: ratios to the best plan on synthetic folders, study cells picked by axis.
+add_test(NAME tools_bound_ratios
+         COMMAND ${MRTA_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bound_ratios_test.py)
+set_tests_properties(tools_bound_ratios PROPERTIES TIMEOUT 120)
