@@ -1,1 +1,1 @@
-mrta_add_test(test_maps SOURCES maps_test.cpp LIBS mrta_io)
+mrta_add_test(test_maps COST 60 SOURCES maps_test.cpp LIBS mrta_io)

@@ -7,7 +7,7 @@ add_test(NAME tools_figures
                  --mrtasim $<TARGET_FILE:mrtasim>)
 set_tests_properties(tools_figlib PROPERTIES TIMEOUT 300)
 # About 80 s of CPU; generous for a machine shared with other builds.
-set_tests_properties(tools_figures PROPERTIES TIMEOUT 900)
+set_tests_properties(tools_figures PROPERTIES TIMEOUT 900 COST 50)
 # tools/scale_table.py: the scaling study's table, slopes and plot on a synthetic folder, and
 # its `run` on a tiny two-cell study with this build's mrtasim.
 add_test(NAME tools_scale_table
