@@ -57,28 +57,80 @@ void CandidateTree::keep_at_root(const std::vector<TaskInfo>& tasks, const Vec2&
 
 void CandidateTree::build(const std::vector<TaskInfo>& tasks, const Vec2& root, const std::vector<int>& widths,
                           int depth, std::int32_t keep_first) {
+  // The last build's nodes, for copying subtrees from.
+  std::swap(last_nodes_, nodes_);
+  std::swap(last_blocks_, blocks_);
   start(tasks, widths, depth);
   by_cost_ = nullptr;
-  if (tasks.empty() || depth_ == 0) return;
+  if (tasks.empty() || depth_ == 0) {
+    last_valid_ = false;
+    return;
+  }
 
-  // A node at depth D skips at most its D - 1 other bundle members in its own list, so the
-  // first K_{D+1} + D - 1 neighbours always hold its children.
-  std::size_t keep = 0;
-  for (int d = 1; d < depth_; ++d) keep = std::max<std::size_t>(keep, std::size_t(widths_[d]) + d - 1);
-  neighbours_.build(tasks, keep);
+  const bool reuse = same_as_last(tasks);
+  if (!reuse) {
+    // A node at depth D skips at most its D - 1 other bundle members in its own list, so the
+    // first K_{D+1} + D - 1 neighbours always hold its children.
+    std::size_t keep = 0;
+    for (int d = 1; d < depth_; ++d) keep = std::max<std::size_t>(keep, std::size_t(widths_[d]) + d - 1);
+    neighbours_.build(tasks, keep);
+  }
   for (std::size_t j = 0; j < tasks.size(); ++j) {
     root_list_.emplace_back(static_cast<std::int32_t>(j), distance(root, tasks[j].position));
   }
   sort_prefix(root_list_, std::size_t(widths_[0]), tasks);
   keep_at_root(tasks, root, keep_first);
   in_bundle_.assign(tasks.size(), 0);
-  expand(0);
+  blocks_.assign(tasks.size(), {-1, -1});
+  // The root's children in expand()'s order, each with its subtree.
+  for (const Neighbour& child : root_list_) add_root_child(child.first, child.second, reuse);
+  last_valid_ = true;
+}
+
+bool CandidateTree::same_as_last(const std::vector<TaskInfo>& tasks) {
+  const bool same =
+      last_valid_ && last_widths_ == widths_ && last_tasks_.size() == tasks.size() &&
+      std::equal(tasks.begin(), tasks.end(), last_tasks_.begin(),
+                 [](const TaskInfo& a, const TaskInfo& b) { return a.id == b.id && a.position == b.position; });
+  if (!same) {
+    last_tasks_ = tasks;
+    last_widths_ = widths_;
+  }
+  return same;
+}
+
+void CandidateTree::add_root_child(std::int32_t task, double length, bool reuse) {
+  const auto head = static_cast<std::int32_t>(nodes_.size());
+  const auto t = static_cast<std::size_t>(task);
+  if (reuse && t < last_blocks_.size() && last_blocks_[t].first >= 0) {
+    const auto [begin, end] = last_blocks_[t];
+    const std::int32_t shift = head - begin;
+    for (std::int32_t k = begin; k < end; ++k) {
+      TreeNode n = last_nodes_[static_cast<std::size_t>(k)];
+      if (k == begin) {
+        n.parent = 0;
+        n.edge_euclid = length;
+        n.euclid = length;  // the root's 0 plus the segment, as expand() sums it
+      } else {
+        n.parent += shift;
+        n.euclid = nodes_[static_cast<std::size_t>(n.parent)].euclid + n.edge_euclid;
+      }
+      nodes_.push_back(n);
+    }
+  } else {
+    nodes_.push_back(TreeNode{0, task, task, 1, length, length});
+    in_bundle_[t] = 1;
+    expand(head);
+    in_bundle_[t] = 0;
+  }
+  blocks_[t] = {head, static_cast<std::int32_t>(nodes_.size())};
 }
 
 void CandidateTree::build_by_cost(const std::vector<TaskInfo>& tasks, const Vec2& root, const std::vector<int>& widths,
                                   int depth, CostNeighbours& order, std::int32_t keep_first) {
   start(tasks, widths, depth);
   by_cost_ = &order;
+  last_valid_ = false;
   if (tasks.empty() || depth_ == 0) return;
   // Row `tasks.size()` of the order is the agent's; the root list keeps Euclidean lengths,
   // like every node's edge_euclid.

@@ -6,7 +6,7 @@
 // are ever priced, and a segment priced once is a cache look-up in every later round.
 #include "mrta/allocation/cost_neighbours.hpp"
 
-#include <algorithm>
+#include "quaternary_heap.hpp"
 
 namespace mrta::allocation {
 
@@ -35,7 +35,7 @@ void CostNeighbours::start(std::size_t row) {
     r.queue.push_back(
         Pending{distance(from, tasks[j].position) * kLowerBoundScale, static_cast<std::int32_t>(j), false});
   }
-  std::make_heap(r.queue.begin(), r.queue.end(), [this](const Pending& a, const Pending& b) { return later(a, b); });
+  heap4::make(r.queue, [this](const Pending& a, const Pending& b) { return later(a, b); });
 }
 
 const CostNeighbours::Neighbour* CostNeighbours::at(std::size_t row, std::size_t k) {
@@ -44,9 +44,7 @@ const CostNeighbours::Neighbour* CostNeighbours::at(std::size_t row, std::size_t
   const auto order = [this](const Pending& a, const Pending& b) { return later(a, b); };
   const std::vector<TaskInfo>& tasks = *tasks_;
   while (r.listed.size() <= k && !r.queue.empty()) {
-    std::pop_heap(r.queue.begin(), r.queue.end(), order);
-    const Pending top = r.queue.back();
-    r.queue.pop_back();
+    const Pending top = heap4::pop(r.queue, order);
     if (top.exact) {
       r.listed.emplace_back(top.task, top.key);
       continue;
@@ -54,8 +52,7 @@ const CostNeighbours::Neighbour* CostNeighbours::at(std::size_t row, std::size_t
     const TaskInfo& to = tasks[static_cast<std::size_t>(top.task)];
     const CostResult c = row == tasks.size() ? cache_->from_agent(to) : cache_->between(tasks[row], to);
     if (!c.ok()) continue;  // unreachable: never a neighbour
-    r.queue.push_back(Pending{c.cost, top.task, true});
-    std::push_heap(r.queue.begin(), r.queue.end(), order);
+    heap4::push(r.queue, Pending{c.cost, top.task, true}, order);
   }
   return k < r.listed.size() ? &r.listed[k] : nullptr;
 }

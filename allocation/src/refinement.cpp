@@ -17,6 +17,7 @@
 #include "mrta/allocation/bundle_reward.hpp"
 
 #include "mrta/allocation/bidding_rules.hpp"
+#include "quaternary_heap.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -31,6 +32,13 @@ constexpr double kUnreachable = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
+// The queue's order: by score, equal scores pop the smaller node index first (determinism).
+// A strict total order on the queued entries (a node is queued at most once at a time), so
+// the pops come in one sequence whatever the heap's layout.
+bool Refinement::lower(const Entry& a, const Entry& b) {
+  return a.score < b.score || (a.score == b.score && a.node > b.node);
+}
+
 const std::vector<RefinedBundle>& Refinement::run(const CandidateTree& tree, const std::vector<TaskInfo>& tasks,
                                                   const AgentState& self, const AuctionDef& def, SegmentCache& cache,
                                                   const BidLimits& limits) {
@@ -38,19 +46,11 @@ const std::vector<RefinedBundle>& Refinement::run(const CandidateTree& tree, con
   tasks_ = &tasks;
   limits_ = &limits;
   prepare(tree, tasks, self, def, cache);
-  // Max-heap on score; equal scores pop the smaller node index first (determinism).
-  auto lower = [](const Entry& a, const Entry& b) {
-    return a.score < b.score || (a.score == b.score && a.node > b.node);
-  };
-  std::make_heap(queue_.begin(), queue_.end(), lower);
-  const auto push = [&](double s, std::int32_t node) {
-    queue_.push_back(Entry{s, node});
-    std::push_heap(queue_.begin(), queue_.end(), lower);
-  };
+  const auto order = [](const Entry& a, const Entry& b) { return lower(a, b); };
+  heap4::make(queue_, order);
+  const auto push = [&](double s, std::int32_t node) { heap4::push(queue_, Entry{s, node}, order); };
   while (!queue_.empty() && std::ssize(out_) < def.bundles) {
-    std::pop_heap(queue_.begin(), queue_.end(), lower);
-    const Entry top = queue_.back();
-    queue_.pop_back();
+    const Entry top = heap4::pop(queue_, order);
     Score s = score(nodes, top.node);
     if (s.unreachable) continue;
     if (s.value < top.score) {
@@ -81,7 +81,72 @@ void Refinement::prepare(const CandidateTree& tree, const std::vector<TaskInfo>&
   out_.clear();
   queue_.clear();
   queue_.reserve(2 * nodes.size());
-  for (std::int32_t v = 1; v < std::ssize(nodes); ++v) queue_.push_back(Entry{score(nodes, v).value, v});
+  first_scores(nodes);
+  drop_never_popped(def.bundles);
+}
+
+// A node whose every segment is known keeps its score all round and is emitted when popped.
+// With at least K = def.bundles of them, the K-th best of their entries, `cut`, is popped
+// before any entry below it, and by then the K are out and the round is over: an entry that
+// starts below `cut` is never popped, and leaving it out of the queue changes nothing but
+// the queue's size (about a tenth of the tree is left once the cache is warm).
+void Refinement::drop_never_popped(int bundles) {
+  if (bundles <= 0 || std::ssize(exact_) < bundles) return;
+  const auto k = exact_.begin() + (bundles - 1);
+  std::nth_element(exact_.begin(), k, exact_.end(), [](const Entry& a, const Entry& b) { return lower(b, a); });
+  const Entry cut = *k;
+  std::erase_if(queue_, [&cut](const Entry& e) { return lower(e, cut); });
+}
+
+// Every node's first score in one pass from the root outwards (a parent comes before its
+// children): a node's travel is its parent's plus its own segment, the very sum score() takes
+// from the agent outwards, so each value is bit for bit the one score() gives, and the pass
+// leaves the memo score() would leave. A node on a dead path is queued with 0 like an
+// unreachable score; run() drops it when it comes up.
+void Refinement::first_scores(const std::vector<TreeNode>& nodes) {
+  travel_.resize(nodes.size());
+  path_state_.resize(nodes.size());
+  exact_.clear();
+  travel_[0] = 0.0;
+  path_state_[0] = kAllKnown;
+  for (std::int32_t v = 1; v < std::ssize(nodes); ++v) {
+    const TreeNode& n = nodes[v];
+    const PathState above = path_state_[n.parent];
+    if (above == kDeadPath) {
+      path_state_[v] = kDeadPath;
+      queue_.push_back(Entry{0.0, v});
+      continue;
+    }
+    bool known = above == kAllKnown;
+    double travel = travel_[n.parent];
+    bool dead = false;
+    const double c = segment(nodes, v);
+    if (!(c >= 0.0)) {  // unchecked (NaN) or unknown
+      travel += n.edge_euclid * kLowerBoundScale;
+      known = false;
+    } else if (std::isinf(c)) {
+      dead = true;
+    } else {
+      travel += c;
+    }
+    if (!dead && limits_->active() && !limits_->in_time((*tasks_)[n.task], travel)) dead = true;
+    if (dead) {
+      if (known) memo_[v] = kDead;
+      path_state_[v] = kDeadPath;
+      queue_.push_back(Entry{0.0, v});
+      continue;
+    }
+    if (known) {
+      memo_[v] = kKnown;
+      prefix_[v] = travel;
+    }
+    travel_[v] = travel;
+    path_state_[v] = known ? kAllKnown : kSomeUnknown;
+    const bool affordable = limits_->affordable(travel);
+    const double value = affordable ? reward_[n.depth] - travel - penalty_[n.first] : 0.0;
+    queue_.push_back(Entry{value, v});
+    if (known && affordable) exact_.push_back(Entry{value, v});
+  }
 }
 
 // A node whose path from the root has only known segments keeps its summed travel (or that it

@@ -1,12 +1,14 @@
 // Candidate tree generation (paper, "Candidate Tree Generation"): shape, node counts, and
 // that every node's children are the K_D nearest tasks not yet in its bundle.
 #include "mrta/allocation/candidate_tree.hpp"
+#include "mrta/allocation/segment_cache.hpp"
 
 #include "bidder_fixtures.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <random>
 #include <set>
 
 namespace mrta::allocation {
@@ -138,6 +140,52 @@ TEST(CandidateTree, DepthTruncatesWidthsAndEmptyPool) {
   EXPECT_EQ(tree.depth(), 1);
   tree.build({}, Vec2(1.0, 1.0), kPaperWidths, 9);
   EXPECT_EQ(tree.candidates(), 0u);
+}
+
+// A tree built right after one over the same tasks copies the subtrees of the root children
+// the two share: node for node it equals a fresh tree, through roots that move, a kept target
+// that comes and goes, widths that change, task sets that change (a task done, one moved) and
+// a coupled build in between.
+TEST(CandidateTree, ReusedSubtreesEqualAFreshBuild) {
+  auto tasks = fifty_random_tasks();
+  CandidateTree reused;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> coord(0.0, 100.0);
+  int copied_rounds = 0;
+  for (int round = 0; round < 60; ++round) {
+    if (round % 9 == 8) tasks.erase(tasks.begin() + static_cast<std::ptrdiff_t>(rng() % tasks.size()));
+    if (round % 13 == 12) tasks[rng() % tasks.size()].position += Vec2(0.5, 0.0);
+    const std::vector<int> widths = round % 17 == 16 ? std::vector<int>{4, 3, 2, 2} : kPaperWidths;
+    const int depth = round % 11 == 10 ? 4 : 6;
+    const Vec2 root(coord(rng), coord(rng));
+    const std::int32_t keep = round % 3 == 0 ? static_cast<std::int32_t>(rng() % tasks.size()) : -1;
+    if (round == 30) {
+      test::Instance in = test::random_instance(7, 40, 5, 10, 0);
+      test::GridTestCost model(in.map);
+      SegmentCache cache(model);
+      cache.begin_round(in.agent);
+      CostNeighbours order;
+      order.reset(in.announcement.tasks, in.agent.position, cache);
+      reused.build_by_cost(in.announcement.tasks, in.agent.position, widths, 3, order);
+    }
+    reused.build(tasks, root, widths, depth, keep);
+    CandidateTree fresh;
+    fresh.build(tasks, root, widths, depth, keep);
+    const auto& a = reused.nodes();
+    const auto& b = fresh.nodes();
+    ASSERT_EQ(a.size(), b.size()) << "round " << round;
+    for (std::size_t v = 0; v < a.size(); ++v) {
+      SCOPED_TRACE("round " + std::to_string(round) + ", node " + std::to_string(v));
+      ASSERT_EQ(a[v].parent, b[v].parent);
+      ASSERT_EQ(a[v].task, b[v].task);
+      ASSERT_EQ(a[v].first, b[v].first);
+      ASSERT_EQ(a[v].depth, b[v].depth);
+      ASSERT_EQ(a[v].edge_euclid, b[v].edge_euclid);  // bit for bit
+      ASSERT_EQ(a[v].euclid, b[v].euclid);
+    }
+    copied_rounds += round % 9 != 8 && round % 13 != 12 && round != 31 ? 1 : 0;
+  }
+  EXPECT_GT(copied_rounds, 30);
 }
 
 }  // namespace

@@ -60,15 +60,31 @@ struct OracleCase {
   bool target;  ///< give the agent a current target (switching penalty on)
 };
 
-void check_against_oracle(const test::Instance& in, const OracleCase& c, TravelCost& model) {
+// With `warm`, the same refinement and cache first price a round with the agent elsewhere and
+// one where it is: the segments of the best bundles are then known before the checked round
+// starts, so those nodes start with their true utility (and the queue keeps only the entries
+// that can come up).
+void check_against_oracle(const test::Instance& in, const OracleCase& c, TravelCost& model, bool warm = false) {
   AuctionDef def;
   def.depth = c.depth;
   def.bundles = c.bundles;
   CandidateTree tree;
-  tree.build(in.announcement.tasks, in.agent.position, def.widths, def.depth);
   SegmentCache cache(model);
-  cache.begin_round(in.agent);
   Refinement refinement;
+  if (warm) {  // a round from the last task's cell, then one from where the agent is now
+    AgentState elsewhere = in.agent;
+    elsewhere.position = in.announcement.tasks.back().position;
+    elsewhere.start = in.announcement.tasks.back().cell;
+    elsewhere.start_offset = 0.0;
+    for (const AgentState* a : {static_cast<const AgentState*>(&elsewhere), &in.agent}) {
+      tree.build(in.announcement.tasks, a->position, def.widths, def.depth);
+      cache.begin_round(*a);
+      refinement.run(tree, in.announcement.tasks, *a, def, cache);
+    }
+  }
+  tree.build(in.announcement.tasks, in.agent.position, def.widths, def.depth);
+  cache.begin_round(in.agent);
+  const std::int64_t calls_before = cache.planner_calls();
   const auto out = refinement.run(tree, in.announcement.tasks, in.agent, def, cache);
 
   const Oracle oracle = price_every_node(in, tree, def);
@@ -104,8 +120,10 @@ void check_against_oracle(const test::Instance& in, const OracleCase& c, TravelC
   }
   // Each segment is planned at most once, only a little more than the emitted bundles need
   // (their union of segments is a lower bound for any method), and far less than all of them.
-  EXPECT_LE(cache.planner_calls() * 2, std::int64_t(needed.size()) * 3);
-  EXPECT_LT(cache.planner_calls() * 4, std::int64_t(distinct_segments(tree)) * 3);
+  // (A warm round plans the agent's K_1 first segments up front whatever K_b is.)
+  const std::int64_t calls = cache.planner_calls() - calls_before;
+  if (!warm) EXPECT_LE(calls * 2, std::int64_t(needed.size()) * 3);
+  EXPECT_LT(calls * 4, std::int64_t(distinct_segments(tree)) * 3);
 }
 
 // Random 60x60 maps with 14 obstacle blocks and two tasks walled off; the refined bids must
@@ -122,6 +140,25 @@ TEST(Refinement, OracleTopBundlesOnRandomInstances) {
     }
     test::GridTestCost model(in.map);
     check_against_oracle(in, c, model);
+  }
+}
+
+// The same, in a second round with a warm cache (the usual case after the first round), down
+// to K_b = 1 and with equal utilities at the cut (a free grid has many equal path costs).
+TEST(Refinement, OracleTopBundlesWithAWarmCache) {
+  for (const OracleCase& c :
+       {OracleCase{6, 30, 4, 1, false}, OracleCase{7, 30, 5, 40, true}, OracleCase{8, 40, 6, 150, true},
+        OracleCase{9, 50, 9, 1500, false}, OracleCase{10, 50, 9, 700, true}}) {
+    SCOPED_TRACE("seed " + std::to_string(c.seed));
+    for (const int blocks : {14, 0}) {
+      test::Instance in = test::random_instance(c.seed, 60, blocks, c.tasks, blocks > 0 ? 2 : 0);
+      if (c.target) {
+        in.agent.current_target = in.announcement.tasks[5].id;
+        in.agent.distance_to_target = 40.0;
+      }
+      test::GridTestCost model(in.map);
+      check_against_oracle(in, c, model, true);
+    }
   }
 }
 

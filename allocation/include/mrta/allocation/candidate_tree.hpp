@@ -52,6 +52,11 @@ class CandidateTree {
   /// among the K_1 nearest: the agent's current target stays biddable (docs/method.md).
   void build(const std::vector<TaskInfo>& tasks, const Vec2& root, const std::vector<int>& widths, int depth,
              std::int32_t keep_first = -1);
+  /// Consecutive builds over the same tasks (ids and positions) with the same widths reuse the
+  /// last build's neighbour table and copy the subtree below every root child that was a root
+  /// child then: a subtree depends on its first task and the task set only, so the nodes come
+  /// out exactly as a fresh expansion would give them (same order, same values).
+  ///
   /// The coupled tree: as build(), but a node's children are the widths[D-1] tasks not yet in
   /// its bundle that are nearest by true path cost from its task's cell (the root: from the
   /// agent), in the order of `order`, which must have been reset() for this round over
@@ -73,6 +78,11 @@ class CandidateTree {
   /// The k-th entry of task index `task`'s neighbour list (null past its end).
   const std::pair<std::int32_t, double>* neighbour(std::int32_t task, std::size_t k);
   void expand(std::int32_t node);
+  /// Whether this build's tasks and widths are the last Euclidean build's; remembers them.
+  bool same_as_last(const std::vector<TaskInfo>& tasks);
+  /// Appends root child `task` (Euclidean segment `length`) and the subtree below it, copied
+  /// from the last build's nodes when it had that root child.
+  void add_root_child(std::int32_t task, double length, bool reuse);
 
   std::vector<TreeNode> nodes_;
   const std::vector<TaskInfo>* tasks_ = nullptr;
@@ -82,6 +92,13 @@ class CandidateTree {
   std::vector<std::uint8_t> in_bundle_;                     ///< membership of the current path
   std::vector<int> widths_;
   int depth_ = 0;
+  // The last Euclidean build, for the next one.
+  std::vector<TaskInfo> last_tasks_;
+  std::vector<int> last_widths_;
+  bool last_valid_ = false;
+  std::vector<TreeNode> last_nodes_;
+  /// Per task index: [begin, end) of its root child's subtree in the nodes, or {-1, -1}.
+  std::vector<std::pair<std::int32_t, std::int32_t>> blocks_, last_blocks_;
 };
 
 }  // namespace mrta::allocation

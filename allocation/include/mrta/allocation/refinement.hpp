@@ -48,6 +48,9 @@ class Refinement {
                const AuctionDef& def, SegmentCache& cache);
   void load_known(const std::vector<TreeNode>& nodes, std::int32_t node, const std::vector<TaskInfo>& tasks,
                   SegmentCache& cache);
+  static bool lower(const Entry& a, const Entry& b);
+  void first_scores(const std::vector<TreeNode>& nodes);
+  void drop_never_popped(int bundles);
   Score score(const std::vector<TreeNode>& nodes, std::int32_t node);
   void price(const std::vector<TreeNode>& nodes, std::int32_t node, const std::vector<TaskInfo>& tasks,
              SegmentCache& cache);
@@ -65,6 +68,11 @@ class Refinement {
   enum Memo : std::uint8_t { kOpen, kKnown, kDead };
   std::vector<std::uint8_t> memo_;
   std::vector<double> prefix_;
+  /// first_scores()'s pass: per node, its estimated travel and what its path from the root holds.
+  enum PathState : std::uint8_t { kAllKnown, kSomeUnknown, kDeadPath };
+  std::vector<double> travel_;
+  std::vector<PathState> path_state_;
+  std::vector<Entry> exact_;  ///< first_scores()'s entries of nodes with every segment known
   std::vector<std::int32_t> path_;
   std::vector<Entry> queue_;
   std::vector<RefinedBundle> out_;
