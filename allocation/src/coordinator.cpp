@@ -24,14 +24,14 @@ struct ValidBid {
 };
 
 /// Dense task indices of a bid, or nothing when the bid must be dropped.
-std::optional<std::vector<int>> dense_tasks(const Bid& bid, const std::vector<TaskInfo>& open) {
+std::optional<std::vector<int>> dense_tasks(const Bid& bid, const Coordinator& coordinator) {
   if (bid.tasks.empty() || !std::isfinite(bid.cost)) return std::nullopt;
   std::vector<int> dense;
   dense.reserve(bid.tasks.size());
   for (TaskId id : bid.tasks) {
-    auto it = std::lower_bound(open.begin(), open.end(), id, [](const TaskInfo& t, TaskId key) { return t.id < key; });
-    if (it == open.end() || it->id != id) return std::nullopt;
-    dense.push_back(static_cast<int>(it - open.begin()));
+    const int index = coordinator.dense_index(id);
+    if (index < 0) return std::nullopt;
+    dense.push_back(index);
   }
   // A repeated task: pairwise for the short bundles bidders send (no allocation), sorted beyond.
   constexpr std::size_t kPairwise = 16;
@@ -49,8 +49,7 @@ std::optional<std::vector<int>> dense_tasks(const Bid& bid, const std::vector<Ta
 }
 
 /// The valid bids of a round; agents get dense indices by increasing id.
-std::vector<ValidBid> collect_bids(const std::vector<AgentBids>& bids, const Announcement& last,
-                                   const Coordinator& coordinator, int& agents) {
+std::vector<ValidBid> collect_bids(const std::vector<AgentBids>& bids, const Coordinator& coordinator, int& agents) {
   std::map<AgentId, int> dense_agent;
   for (const AgentBids& entry : bids) dense_agent.emplace(entry.agent, 0);
   agents = 0;
@@ -59,7 +58,7 @@ std::vector<ValidBid> collect_bids(const std::vector<AgentBids>& bids, const Ann
   for (std::size_t e = 0; e < bids.size(); ++e) {
     for (std::size_t b = 0; b < bids[e].bids.size(); ++b) {
       const Bid& bid = bids[e].bids[b];
-      std::optional<std::vector<int>> tasks = dense_tasks(bid, last.tasks);
+      std::optional<std::vector<int>> tasks = dense_tasks(bid, coordinator);
       if (!tasks) continue;
       const double utility = coordinator.bundle_reward(bid.tasks.size()) - bid.cost;
       valid.push_back(
@@ -121,7 +120,28 @@ Announcement Coordinator::announce(std::int64_t time, const std::vector<TaskInfo
   std::stable_sort(last_.tasks.begin(), last_.tasks.end(), by_id);
   auto same_id = [](const TaskInfo& a, const TaskInfo& b) { return a.id == b.id; };
   last_.tasks.erase(std::unique(last_.tasks.begin(), last_.tasks.end(), same_id), last_.tasks.end());
+  // A look-up table when the ids are dense enough (they are numbered as tasks appear).
+  dense_of_.clear();
+  if (!last_.tasks.empty()) {
+    const std::int64_t span = std::int64_t(last_.tasks.back().id) - last_.tasks.front().id + 1;
+    if (span <= 8 * std::ssize(last_.tasks) + 4096) {
+      dense_of_.assign(static_cast<std::size_t>(span), -1);
+      for (std::size_t i = 0; i < last_.tasks.size(); ++i)
+        dense_of_[static_cast<std::size_t>(last_.tasks[i].id - last_.tasks.front().id)] = static_cast<std::int32_t>(i);
+    }
+  }
   return last_;
+}
+
+int Coordinator::dense_index(TaskId id) const {
+  if (last_.tasks.empty()) return -1;
+  if (!dense_of_.empty()) {
+    const std::int64_t k = std::int64_t(id) - last_.tasks.front().id;
+    return k < 0 || k >= std::ssize(dense_of_) ? -1 : dense_of_[static_cast<std::size_t>(k)];
+  }
+  const auto it = std::lower_bound(last_.tasks.begin(), last_.tasks.end(), id,
+                                   [](const TaskInfo& t, TaskId key) { return t.id < key; });
+  return it == last_.tasks.end() || it->id != id ? -1 : static_cast<int>(it - last_.tasks.begin());
 }
 
 double Coordinator::bundle_reward(std::size_t size) const {
@@ -134,7 +154,7 @@ RoundOutcome Coordinator::allocate(const std::vector<AgentBids>& bids) {
   for (const AgentBids& entry : bids) outcome.assignments.push_back(Assignment{entry.agent, {}, -1});
   WdpProblem problem;
   problem.tasks = static_cast<int>(last_.tasks.size());
-  const std::vector<ValidBid> valid = collect_bids(bids, last_, *this, problem.agents);
+  const std::vector<ValidBid> valid = collect_bids(bids, *this, problem.agents);
   std::vector<std::size_t> column_bid;  // column -> index into valid
   for (std::size_t i = 0; i < valid.size(); ++i) {
     if (valid[i].utility <= 0.0) continue;

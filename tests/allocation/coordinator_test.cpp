@@ -121,6 +121,25 @@ TEST(Coordinator, DropsBidsWithUnknownOrDuplicateTasks) {
   EXPECT_FALSE(out.liveness_rule);
 }
 
+// Task ids looked up by table (ids close together) and by search (ids far apart) give the
+// same positions, and ids below, between and above the announced ones are not announced.
+TEST(Coordinator, TaskIdsMapToTheirPositionWhateverTheirSpread) {
+  for (const std::vector<TaskId>& ids :
+       {std::vector<TaskId>{12, 10, 11, 15}, std::vector<TaskId>{12, 10, 2000000000, 15, -7}}) {
+    auto c = coordinator();
+    const Announcement a = c->announce(0, tasks_with_ids(ids));
+    for (std::size_t i = 0; i < a.tasks.size(); ++i) EXPECT_EQ(c->dense_index(a.tasks[i].id), int(i));
+    for (TaskId absent : {9, 13, 16, -8, 1999999999}) EXPECT_EQ(c->dense_index(absent), -1) << absent;
+    // A bid on an absent id is dropped; one on the far id wins.
+    const RoundOutcome out = c->allocate({{0, {{{13}, 1.0}, {{ids[2]}, 100.0}}}});
+    EXPECT_EQ(out.columns, 1);
+    EXPECT_EQ(out.assignments[0].bid, 1);
+  }
+  auto empty = coordinator();
+  empty->announce(0, {});
+  EXPECT_EQ(empty->dense_index(3), -1);
+}
+
 // Every single task costs more than R_t = 300: utilities agent 0: {1} -100, {2} -120;
 // agent 1: {1} -110, {2} -100. The optimum is empty, so the liveness rule assigns greedily,
 // best first, one bid per agent on free tasks: -100 ties between agent 0 bid 0 and agent 1

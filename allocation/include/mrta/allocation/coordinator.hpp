@@ -38,6 +38,8 @@ class Coordinator {
   RoundOutcome allocate(const std::vector<AgentBids>& bids);
   /// R_tot of a bundle of `size` tasks with this coordinator's R_t and alpha.
   double bundle_reward(std::size_t size) const;
+  /// Position of task `id` in the last announcement's tasks, or -1 when it was not announced.
+  int dense_index(TaskId id) const;
 
  private:
   SolveResult solve(const WdpProblem& problem, RoundOutcome& outcome);
@@ -46,6 +48,9 @@ class Coordinator {
   std::unique_ptr<WinnerSolver> solver_;
   std::unique_ptr<WinnerSolver> fallback_;
   Announcement last_;
+  /// Dense index of each announced task by id - lowest id (-1: not announced), or empty when the
+  /// ids are too spread out for a table (then a binary search over last_.tasks).
+  std::vector<std::int32_t> dense_of_;
   /// bundle_reward() of the sizes 0 .. kRewardTable - 1, computed once (read-only after).
   static constexpr std::size_t kRewardTable = 65;
   std::vector<double> rewards_;
