@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <optional>
 
 namespace mrta::allocation {
 
@@ -18,51 +17,68 @@ struct ValidBid {
   std::size_t entry = 0;  // index into the AgentBids vector
   int bid = 0;            // index into that entry's bids
   AgentId agent_id = 0;
-  int agent = 0;           // dense agent index
-  double utility = 0.0;    // R_tot - cost
-  std::vector<int> tasks;  // dense task indices
+  int agent = 0;          // dense agent index
+  double utility = 0.0;   // R_tot - cost
+  std::size_t first = 0;  // its dense task indices: ValidBids::tasks[first, first + size)
+  std::size_t size = 0;
 };
 
-/// Dense task indices of a bid, or nothing when the bid must be dropped.
-std::optional<std::vector<int>> dense_tasks(const Bid& bid, const Coordinator& coordinator) {
-  if (bid.tasks.empty() || !std::isfinite(bid.cost)) return std::nullopt;
-  std::vector<int> dense;
-  dense.reserve(bid.tasks.size());
+/// The valid bids of a round, their dense task indices in one array.
+struct ValidBids {
+  std::vector<ValidBid> bids;
+  std::vector<int> tasks;
+  const int* begin(const ValidBid& b) const { return tasks.data() + b.first; }
+  const int* end(const ValidBid& b) const { return tasks.data() + b.first + b.size; }
+};
+
+/// Appends the dense task indices of a bid to `out`; false (and `out` as it was) when the bid
+/// must be dropped: no task, a cost that is not finite, a task not announced or repeated.
+bool append_dense_tasks(const Bid& bid, const Coordinator& coordinator, std::vector<int>& out) {
+  if (bid.tasks.empty() || !std::isfinite(bid.cost)) return false;
+  const std::size_t first = out.size();
+  const auto drop = [&] {
+    out.resize(first);
+    return false;
+  };
   for (TaskId id : bid.tasks) {
     const int index = coordinator.dense_index(id);
-    if (index < 0) return std::nullopt;
-    dense.push_back(index);
+    if (index < 0) return drop();
+    out.push_back(index);
   }
+  const auto dense = out.begin() + static_cast<std::ptrdiff_t>(first);
   // A repeated task: pairwise for the short bundles bidders send (no allocation), sorted beyond.
-  constexpr std::size_t kPairwise = 16;
-  if (dense.size() <= kPairwise) {
-    for (std::size_t i = 1; i < dense.size(); ++i)
-      if (std::find(dense.begin(), dense.begin() + static_cast<std::ptrdiff_t>(i), dense[i]) !=
-          dense.begin() + static_cast<std::ptrdiff_t>(i))
-        return std::nullopt;
-    return dense;
+  constexpr std::ptrdiff_t kPairwise = 16;
+  const std::ptrdiff_t n = out.end() - dense;
+  if (n <= kPairwise) {
+    for (std::ptrdiff_t i = 1; i < n; ++i)
+      if (std::find(dense, dense + i, dense[i]) != dense + i) return drop();
+    return true;
   }
-  std::vector<int> sorted = dense;
+  std::vector<int> sorted(dense, out.end());
   std::sort(sorted.begin(), sorted.end());
-  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) return std::nullopt;
-  return dense;
+  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) return drop();
+  return true;
 }
 
 /// The valid bids of a round; agents get dense indices by increasing id.
-std::vector<ValidBid> collect_bids(const std::vector<AgentBids>& bids, const Coordinator& coordinator, int& agents) {
+ValidBids collect_bids(const std::vector<AgentBids>& bids, const Coordinator& coordinator, int& agents) {
   std::map<AgentId, int> dense_agent;
   for (const AgentBids& entry : bids) dense_agent.emplace(entry.agent, 0);
   agents = 0;
   for (auto& [id, index] : dense_agent) index = agents++;
-  std::vector<ValidBid> valid;
+  ValidBids valid;
+  std::size_t count = 0;
+  for (const AgentBids& entry : bids) count += entry.bids.size();
+  valid.bids.reserve(count);
   for (std::size_t e = 0; e < bids.size(); ++e) {
+    const int agent = dense_agent[bids[e].agent];
     for (std::size_t b = 0; b < bids[e].bids.size(); ++b) {
       const Bid& bid = bids[e].bids[b];
-      std::optional<std::vector<int>> tasks = dense_tasks(bid, coordinator);
-      if (!tasks) continue;
+      const std::size_t first = valid.tasks.size();
+      if (!append_dense_tasks(bid, coordinator, valid.tasks)) continue;
       const double utility = coordinator.bundle_reward(bid.tasks.size()) - bid.cost;
-      valid.push_back(
-          ValidBid{e, static_cast<int>(b), bids[e].agent, dense_agent[bids[e].agent], utility, std::move(*tasks)});
+      valid.bids.push_back(
+          ValidBid{e, static_cast<int>(b), bids[e].agent, agent, utility, first, valid.tasks.size() - first});
     }
   }
   return valid;
@@ -71,29 +87,29 @@ std::vector<ValidBid> collect_bids(const std::vector<AgentBids>& bids, const Coo
 /// The liveness rule's picks for agents without a winner: best utility first (ties: lowest
 /// agent id, then lowest bid index), one bid per agent, on tasks no winner or earlier pick
 /// holds: every idle agent that can work does.
-std::vector<std::size_t> liveness_picks(const std::vector<ValidBid>& valid, const std::vector<std::size_t>& winners,
-                                        int agents, int tasks) {
-  std::vector<std::size_t> order(valid.size());
+std::vector<std::size_t> liveness_picks(const ValidBids& valid, const std::vector<std::size_t>& winners, int agents,
+                                        int tasks) {
+  std::vector<std::size_t> order(valid.bids.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
-    const ValidBid& a = valid[x];
-    const ValidBid& b = valid[y];
+    const ValidBid& a = valid.bids[x];
+    const ValidBid& b = valid.bids[y];
     if (a.utility != b.utility) return a.utility > b.utility;
     return a.agent_id != b.agent_id ? a.agent_id < b.agent_id : a.bid < b.bid;
   });
   std::vector<char> agent_busy(static_cast<std::size_t>(agents), 0), task_taken(static_cast<std::size_t>(tasks), 0);
-  for (std::size_t w : winners) {
-    agent_busy[static_cast<std::size_t>(valid[w].agent)] = 1;
-    for (int t : valid[w].tasks) task_taken[static_cast<std::size_t>(t)] = 1;
-  }
+  const auto take = [&](const ValidBid& v) {
+    agent_busy[static_cast<std::size_t>(v.agent)] = 1;
+    for (const int* t = valid.begin(v); t != valid.end(v); ++t) task_taken[static_cast<std::size_t>(*t)] = 1;
+  };
+  for (std::size_t w : winners) take(valid.bids[w]);
   std::vector<std::size_t> picks;
   for (std::size_t i : order) {
-    const ValidBid& v = valid[i];
+    const ValidBid& v = valid.bids[i];
     if (agent_busy[static_cast<std::size_t>(v.agent)]) continue;
-    if (std::any_of(v.tasks.begin(), v.tasks.end(), [&](int t) { return task_taken[static_cast<std::size_t>(t)]; }))
+    if (std::any_of(valid.begin(v), valid.end(v), [&](int t) { return task_taken[static_cast<std::size_t>(t)]; }))
       continue;
-    agent_busy[static_cast<std::size_t>(v.agent)] = 1;
-    for (int t : v.tasks) task_taken[static_cast<std::size_t>(t)] = 1;
+    take(v);
     picks.push_back(i);
   }
   return picks;
@@ -154,11 +170,12 @@ RoundOutcome Coordinator::allocate(const std::vector<AgentBids>& bids) {
   for (const AgentBids& entry : bids) outcome.assignments.push_back(Assignment{entry.agent, {}, -1});
   WdpProblem problem;
   problem.tasks = static_cast<int>(last_.tasks.size());
-  const std::vector<ValidBid> valid = collect_bids(bids, *this, problem.agents);
+  const ValidBids valid = collect_bids(bids, *this, problem.agents);
   std::vector<std::size_t> column_bid;  // column -> index into valid
-  for (std::size_t i = 0; i < valid.size(); ++i) {
-    if (valid[i].utility <= 0.0) continue;
-    problem.columns.push_back(WdpColumn{valid[i].agent, valid[i].tasks, valid[i].utility});
+  for (std::size_t i = 0; i < valid.bids.size(); ++i) {
+    const ValidBid& v = valid.bids[i];
+    if (v.utility <= 0.0) continue;
+    problem.columns.push_back(WdpColumn{v.agent, std::vector<int>(valid.begin(v), valid.end(v)), v.utility});
     column_bid.push_back(i);
   }
   outcome.columns = static_cast<std::int64_t>(problem.columns.size());
@@ -171,10 +188,11 @@ RoundOutcome Coordinator::allocate(const std::vector<AgentBids>& bids) {
     outcome.liveness_rule = !picks.empty();
   }
   for (std::size_t i : winners) {
-    Assignment& a = outcome.assignments[valid[i].entry];
-    a.bid = valid[i].bid;
-    a.tasks = bids[valid[i].entry].bids[static_cast<std::size_t>(a.bid)].tasks;
-    outcome.objective += valid[i].utility;
+    const ValidBid& v = valid.bids[i];
+    Assignment& a = outcome.assignments[v.entry];
+    a.bid = v.bid;
+    a.tasks = bids[v.entry].bids[static_cast<std::size_t>(a.bid)].tasks;
+    outcome.objective += v.utility;
   }
   return outcome;
 }
