@@ -86,16 +86,36 @@ void Refinement::prepare(const CandidateTree& tree, const std::vector<TaskInfo>&
 }
 
 // A node whose every segment is known keeps its score all round and is emitted when popped.
-// With at least K = def.bundles of them, the K-th best of their entries, `cut`, is popped
-// before any entry below it, and by then the K are out and the round is over: an entry that
-// starts below `cut` is never popped, and leaving it out of the queue changes nothing but
-// the queue's size (about a tenth of the tree is left once the cache is warm).
+// With at least K = def.bundles such nodes scoring `cut` or more, they are all popped before
+// any entry scoring less than `cut`, and by then the round is over: an entry that starts below
+// `cut` is never popped, and leaving it out of the queue changes nothing but the queue's size
+// (about a tenth of the tree is left once the cache is warm). `cut` need not be the K-th best
+// score, only one that at least K such nodes reach: a histogram of their scores finds it in
+// two passes, taking the lowest score in the bucket where the count from the top reaches K.
 void Refinement::drop_never_popped(int bundles) {
   if (bundles <= 0 || std::ssize(exact_) < bundles) return;
-  const auto k = exact_.begin() + (bundles - 1);
-  std::nth_element(exact_.begin(), k, exact_.end(), [](const Entry& a, const Entry& b) { return lower(b, a); });
-  const Entry cut = *k;
-  std::erase_if(queue_, [&cut](const Entry& e) { return lower(e, cut); });
+  const auto [lo_it, hi_it] = std::minmax_element(exact_.begin(), exact_.end());
+  const double lo = *lo_it;
+  const double width = (*hi_it - lo) / kCutBuckets;
+  double cut = lo;
+  if (width > 0.0) {
+    cut_count_.fill(0);
+    cut_least_.fill(std::numeric_limits<double>::infinity());
+    for (const double v : exact_) {
+      const auto b = std::min<std::size_t>(static_cast<std::size_t>((v - lo) / width), kCutBuckets);
+      ++cut_count_[b];
+      cut_least_[b] = std::min(cut_least_[b], v);
+    }
+    std::ptrdiff_t above = 0;
+    for (std::size_t b = kCutBuckets + 1; b-- > 0;) {
+      above += cut_count_[b];
+      if (above >= bundles) {
+        cut = cut_least_[b];
+        break;
+      }
+    }
+  }
+  std::erase_if(queue_, [cut](const Entry& e) { return e.score < cut; });
 }
 
 // Every node's first score in one pass from the root outwards (a parent comes before its
@@ -107,6 +127,7 @@ void Refinement::first_scores(const std::vector<TreeNode>& nodes) {
   travel_.resize(nodes.size());
   path_state_.resize(nodes.size());
   exact_.clear();
+  const bool limited = limits_->active();  // no deadline and no budget: every check passes
   travel_[0] = 0.0;
   path_state_[0] = kAllKnown;
   for (std::int32_t v = 1; v < std::ssize(nodes); ++v) {
@@ -129,7 +150,7 @@ void Refinement::first_scores(const std::vector<TreeNode>& nodes) {
     } else {
       travel += c;
     }
-    if (!dead && limits_->active() && !limits_->in_time((*tasks_)[n.task], travel)) dead = true;
+    if (!dead && limited && !limits_->in_time((*tasks_)[n.task], travel)) dead = true;
     if (dead) {
       if (known) memo_[v] = kDead;
       path_state_[v] = kDeadPath;
@@ -142,10 +163,10 @@ void Refinement::first_scores(const std::vector<TreeNode>& nodes) {
     }
     travel_[v] = travel;
     path_state_[v] = known ? kAllKnown : kSomeUnknown;
-    const bool affordable = limits_->affordable(travel);
+    const bool affordable = !limited || limits_->affordable(travel);
     const double value = affordable ? reward_[n.depth] - travel - penalty_[n.first] : 0.0;
     queue_.push_back(Entry{value, v});
-    if (known && affordable) exact_.push_back(Entry{value, v});
+    if (known && affordable) exact_.push_back(value);
   }
 }
 

@@ -7,6 +7,8 @@
 #include "mrta/allocation/segment_cache.hpp"
 #include "mrta/core/scenario_def.hpp"
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -72,7 +74,10 @@ class Refinement {
   enum PathState : std::uint8_t { kAllKnown, kSomeUnknown, kDeadPath };
   std::vector<double> travel_;
   std::vector<PathState> path_state_;
-  std::vector<Entry> exact_;  ///< first_scores()'s entries of nodes with every segment known
+  std::vector<double> exact_;  ///< first_scores()'s scores of the nodes with every segment known
+  static constexpr std::size_t kCutBuckets = 256;
+  std::array<std::ptrdiff_t, kCutBuckets + 1> cut_count_{};
+  std::array<double, kCutBuckets + 1> cut_least_{};
   std::vector<std::int32_t> path_;
   std::vector<Entry> queue_;
   std::vector<RefinedBundle> out_;
