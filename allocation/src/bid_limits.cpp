@@ -7,10 +7,10 @@
 namespace mrta::allocation {
 
 BidLimits::BidLimits(const Announcement& announcement, const AgentState& self)
-    : now_(announcement.time), budget_(self.budget) {
-  active_ = budget_.has_value() || std::any_of(announcement.tasks.begin(), announcement.tasks.end(),
-                                               [](const TaskInfo& t) { return t.deadline.has_value(); });
-}
+    : now_(announcement.time),
+      budget_(self.budget),
+      active_(budget_.has_value() || std::any_of(announcement.tasks.begin(), announcement.tasks.end(),
+                                                 [](const TaskInfo& t) { return t.deadline.has_value(); })) {}
 
 bool BidLimits::in_time(const TaskInfo& task, double travel) const {
   return !task.deadline || completion_step(now_, travel) <= *task.deadline;

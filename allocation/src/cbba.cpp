@@ -192,6 +192,7 @@ MethodEntry cbba_method_entry() {
     options.comm_range = param_number(def, e, "auction.cbba.comm_range");
     options.max_iterations = static_cast<int>(param_number(def, e, "auction.cbba.max_iterations"));
     std::vector<std::unique_ptr<CbbaAgent>> agents;
+    agents.reserve(static_cast<std::size_t>(context.agents));
     for (int i = 0; i < context.agents; ++i)
       agents.push_back(
           std::make_unique<CbbaAgent>(i, context.agents, options.scoring, context.cost_model(), context.clock));

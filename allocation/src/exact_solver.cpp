@@ -83,7 +83,7 @@ class Search {
         used_(static_cast<std::size_t>(pool.words), 0),
         pricing_(1),
         memo_(pool.words),
-        deadline_(std::move(deadline)) {}
+        deadline_(deadline) {}
 
   /// Root prices: every column listed by reduced value; agents ordered by their best one.
   void set_root_prices(std::vector<double> prices);

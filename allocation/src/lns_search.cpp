@@ -31,7 +31,7 @@ double temperature(double first_makespan, std::int64_t iteration, std::int64_t b
 int removal_size(int tasks, Rng& rng) {
   const int low = std::min(tasks, 2);
   const int high = std::max(std::min(tasks, kAlwaysRemovable), static_cast<int>(std::lround(kLargestRemoval * tasks)));
-  return low + static_cast<int>(rng.below(static_cast<std::uint64_t>(high - low + 1)));
+  return low + static_cast<int>(rng.below(static_cast<std::uint64_t>(high - low) + 1));
 }
 
 bool accept(const LnsScore& candidate, const LnsScore& current, double t, Rng& rng) {

@@ -14,9 +14,9 @@ class Packing {
   Packing(const ColumnPool& pool, const std::vector<int>& columns)
       : pool_(pool),
         owner_(static_cast<std::size_t>(pool.tasks), -1),
-        pick_(static_cast<std::size_t>(pool.agents), -1) {
+        pick_(static_cast<std::size_t>(pool.agents), -1),
+        by_value_(pool.by_agent) {
     for (int c : columns) take(c);
-    by_value_ = pool.by_agent;
     for (auto& list : by_value_) {
       std::stable_sort(list.begin(), list.end(), [&](int a, int b) {
         return pool_.value[static_cast<std::size_t>(a)] > pool_.value[static_cast<std::size_t>(b)];

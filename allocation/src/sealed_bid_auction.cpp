@@ -66,6 +66,7 @@ std::unique_ptr<AllocationMethod> make_sealed_bid_auction(
         make_bidder) {
   const AuctionDef& def = *context.auction;
   std::vector<std::unique_ptr<Bidder>> bidders;
+  bidders.reserve(static_cast<std::size_t>(context.agents));
   for (int i = 0; i < context.agents; ++i) bidders.push_back(make_bidder(def, context.cost_model(), context.clock));
   return std::make_unique<SealedBidAuction>(def, std::move(bidders),
                                             make_solver(def.solver, solver_def(def, context.stop)), context.clock,

@@ -155,6 +155,7 @@ MethodEntry ssi_method_entry() {
   e.columns = SsiAuction::columns();
   e.make = [](const MethodContext& context) -> std::unique_ptr<AllocationMethod> {
     std::vector<std::unique_ptr<TravelCost>> costs;
+    costs.reserve(static_cast<std::size_t>(context.agents));
     for (int i = 0; i < context.agents; ++i) costs.push_back(context.cost_model());
     return std::make_unique<SsiAuction>(std::move(costs), ssi_options(*context.auction), context.clock, context.stop,
                                         context.threads);

@@ -72,7 +72,7 @@ void add_seed(CLI::App& c, std::function<void(std::optional<std::uint64_t>)> set
 
 void add_plan(CLI::App& app, Commands& commands) {
   CLI::App* c = nullptr;
-  PlanArgs& a =
+  auto& a =
       declare<PlanArgs>(app, commands, "plan", "Exact grid path cost between two points of a map", c, plan_command);
   c->add_option("map", a.map, "Map PNG")->required();
   c->add_option("x0", a.x0, "Start x (px)")->required()->check(finite_number());
@@ -87,7 +87,7 @@ void add_plan(CLI::App& app, Commands& commands) {
 
 void add_check(CLI::App& app, Commands& commands) {
   CLI::App* c = nullptr;
-  CheckArgs& a =
+  auto& a =
       declare<CheckArgs>(app, commands, "check", "Validate a scenario file and print a summary", c, check_command);
   c->add_option("scenario", a.scenario, "Scenario YAML")->required();
   c->add_option("--set", a.sets, "Override a key (repeatable)");
@@ -95,7 +95,7 @@ void add_check(CLI::App& app, Commands& commands) {
 
 void add_run(CLI::App& app, Commands& commands) {
   CLI::App* c = nullptr;
-  RunArgs& a = declare<RunArgs>(app, commands, "run", "Run a scenario and write results tables", c, run_command);
+  auto& a = declare<RunArgs>(app, commands, "run", "Run a scenario and write results tables", c, run_command);
   c->add_option("scenario", a.scenario, "Scenario YAML")->required();
   c->add_option("--runs", a.runs, "Number of runs (default: the scenario's)")->check(integer_in(1, 100000));
   add_seed(*c, [&a](std::optional<std::uint64_t> seed) { a.seed = seed; });
@@ -115,8 +115,7 @@ void add_run(CLI::App& app, Commands& commands) {
 
 void add_render(CLI::App& app, Commands& commands) {
   CLI::App* c = nullptr;
-  RenderArgs& a =
-      declare<RenderArgs>(app, commands, "render", "Snapshots and video of a single run", c, render_command);
+  auto& a = declare<RenderArgs>(app, commands, "render", "Snapshots and video of a single run", c, render_command);
   c->add_option("scenario", a.scenario, "Scenario YAML")->required();
   c->add_option("--at", a.at, "Steps, e.g. 0,100,275,520 or 0,end (default: render.snapshots)");
   c->add_option("--run", a.run, "Run index (seed derivation)")->check(integer_in(0, 1000000));
@@ -129,8 +128,8 @@ void add_render(CLI::App& app, Commands& commands) {
 
 void add_study(CLI::App& app, Commands& commands) {
   CLI::App* c = nullptr;
-  StudyArgs& a = declare<StudyArgs>(app, commands, "study", "Run every (cell, run) of a study file (docs/studies.md)",
-                                    c, study_command);
+  auto& a = declare<StudyArgs>(app, commands, "study", "Run every (cell, run) of a study file (docs/studies.md)", c,
+                               study_command);
   c->add_option("file", a.file, "Study YAML")->required();
   add_jobs(*c, a.jobs);
   add_threads(*c, a.threads);
@@ -146,7 +145,7 @@ void add_study(CLI::App& app, Commands& commands) {
 
 void add_merge(CLI::App& app, Commands& commands) {
   CLI::App* c = nullptr;
-  MergeArgs& a = declare<MergeArgs>(app, commands, "merge", "Combine study shard folders into one", c, merge_command);
+  auto& a = declare<MergeArgs>(app, commands, "merge", "Combine study shard folders into one", c, merge_command);
   c->add_option("dirs", a.dirs, "Study output folders")->required();
   c->add_option("--out", a.out, "Merged folder")->required();
 }
@@ -160,7 +159,7 @@ void add_methods(CLI::App& app, Commands& commands) {
 
 void add_maps(CLI::App& app, Commands& commands) {
   CLI::App* c = nullptr;
-  MapsArgs& a = declare<MapsArgs>(app, commands, "maps", "Write maps as figure images", c, maps_command);
+  auto& a = declare<MapsArgs>(app, commands, "maps", "Write maps as figure images", c, maps_command);
   c->add_option("maps", a.maps, "Map PNGs")->required();
   c->add_option("--out", a.out, "Output folder")->capture_default_str();
   c->add_option("--scale", a.scale, "Pixels per map pixel")->capture_default_str()->check(integer_in(1, 16));
@@ -168,8 +167,8 @@ void add_maps(CLI::App& app, Commands& commands) {
 
 void add_solve(CLI::App& app, Commands& commands) {
   CLI::App* c = nullptr;
-  SolveArgs& a = declare<SolveArgs>(app, commands, "solve", "Solve a dumped round's winner determination again", c,
-                                    [](const SolveArgs& args) { return solve_command(args, std::cout); });
+  auto& a = declare<SolveArgs>(app, commands, "solve", "Solve a dumped round's winner determination again", c,
+                               [](const SolveArgs& args) { return solve_command(args, std::cout); });
   c->add_option("round", a.round, "Round JSON (run --dump-rounds; docs/outputs.md)")->required();
   c->add_option("--solver", a.solver, "A winner solver (see methods; default: the fallback one)");
   c->add_option("--budget", a.budget, "Work units (search nodes)")->capture_default_str();
@@ -177,7 +176,7 @@ void add_solve(CLI::App& app, Commands& commands) {
 
 void add_bound(CLI::App& app, Commands& commands) {
   CLI::App* c = nullptr;
-  BoundArgs& a =
+  auto& a =
       declare<BoundArgs>(app, commands, "bound",
                          "Best plan possible and a lower bound for each run of a static mission", c, bound_command);
   c->add_option("scenario", a.scenario, "Scenario YAML (no task arrivals)")->required();

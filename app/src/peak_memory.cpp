@@ -18,8 +18,11 @@ std::optional<std::uint64_t> peak_rss_bytes() {
     if (in >> kib >> unit && unit == "kB") return kib * 1024;
   }
   rusage usage{};
-  if (getrusage(RUSAGE_SELF, &usage) == 0 && usage.ru_maxrss > 0)
-    return static_cast<std::uint64_t>(usage.ru_maxrss) * 1024;  // KiB on Linux
+  if (getrusage(RUSAGE_SELF, &usage) != 0) return std::nullopt;
+  // glibc declares ru_maxrss inside an anonymous union (with a kernel-ABI twin); the field is
+  // the documented way to read it.
+  const long max_rss = usage.ru_maxrss;  // NOLINT(cppcoreguidelines-pro-type-union-access)
+  if (max_rss > 0) return static_cast<std::uint64_t>(max_rss) * 1024;  // KiB on Linux
   return std::nullopt;
 }
 

@@ -166,7 +166,7 @@ RunReport run_scenario(const io::Scenario& scenario, const RunRequest& req, cons
     report.finished = static_cast<int>(run_work_pool(
         todo.size(), split.runs, interrupt_token(),
         [&](std::size_t k) {
-          const std::size_t i = static_cast<std::size_t>(todo[k]);
+          const auto i = static_cast<std::size_t>(todo[k]);
           report.outputs[i] = run_one(scenario, maps, each, req.first_run + static_cast<int>(i),
                                       todo.size() == 1 ? observe : StatusObserver{});
           return report.outputs[i].has_value();

@@ -251,9 +251,11 @@ std::string encode_png(const PngFormat& format, std::span<const std::uint8_t> pi
   std::vector<png_color> palette(format.palette.size() / 3);
   for (std::size_t i = 0; i < palette.size(); ++i)
     palette[i] = png_color{format.palette[3 * i], format.palette[3 * i + 1], format.palette[3 * i + 2]};
-  // libpng copies each row before transforming it, so the const pixels are only read.
+  // libpng copies each row before transforming it, so the const pixels are only read; its row
+  // pointers are non-const in the API all the same.
   std::vector<png_bytep> rows(std::size_t(format.height));
-  for (std::size_t y = 0; y < rows.size(); ++y) rows[y] = const_cast<png_bytep>(pixels.data()) + row_bytes * y;
+  for (std::size_t y = 0; y < rows.size(); ++y)
+    rows[y] = const_cast<png_bytep>(pixels.data()) + row_bytes * y;  // NOLINT(cppcoreguidelines-pro-type-const-cast)
   std::string bytes;
   PngWriter w;
   w.bytes = &bytes;

@@ -38,7 +38,7 @@ std::vector<std::vector<Cell>> pieces(const GridMap& map, std::vector<Cell> cell
 
 }  // namespace
 
-MapKnowledge::MapKnowledge(const GridMap& map, std::shared_ptr<const GridMap> inflated, double radius,
+MapKnowledge::MapKnowledge(const GridMap& map, const std::shared_ptr<const GridMap>& inflated, double radius,
                            std::optional<double> range, std::size_t agents)
     : radius_(radius), range_(range), world_(map), world_inflated_(*inflated) {
   slots_.resize(range_ ? agents : 1);

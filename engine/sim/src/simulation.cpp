@@ -341,13 +341,13 @@ std::shared_ptr<const GridMap> Simulation::known_map(const AgentMotion& agent) c
 // The distance from the agent to the nearest other agent's body centre along the straight
 // move from its position to `to` (the smallest over the segment).
 double Simulation::clearance_along(const AgentMotion& agent, const Vec2& to) const {
-  const Vec2 from = agent.position();
+  const Vec2& from = agent.position();
   const Vec2 d = to - from;
   const double len2 = d.squaredNorm();
   double best = std::numeric_limits<double>::infinity();
   for (const AgentMotion& other : agents_) {
     if (other.id() == agent.id()) continue;
-    const Vec2 p = other.position();
+    const Vec2& p = other.position();
     const double t = len2 > 0.0 ? std::clamp((p - from).dot(d) / len2, 0.0, 1.0) : 0.0;
     best = std::min(best, distance(from + t * d, p));
   }

@@ -36,9 +36,13 @@ class ReferenceInstance {
   /// Number of tasks.
   int tasks() const { return tasks_; }
   /// Cost from agent a's start to task j.
-  double start(int a, int j) const { return start_cost_[static_cast<std::size_t>(a * tasks_ + j)]; }
+  double start(int a, int j) const {
+    return start_cost_[static_cast<std::size_t>(a) * static_cast<std::size_t>(tasks_) + static_cast<std::size_t>(j)];
+  }
   /// Cost from task i to task j.
-  double between(int i, int j) const { return task_cost_[static_cast<std::size_t>(i * tasks_ + j)]; }
+  double between(int i, int j) const {
+    return task_cost_[static_cast<std::size_t>(i) * static_cast<std::size_t>(tasks_) + static_cast<std::size_t>(j)];
+  }
 
  private:
   int agents_;

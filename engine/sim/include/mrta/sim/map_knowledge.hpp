@@ -19,8 +19,8 @@ class MapKnowledge {
  public:
   /// `map` is the obstacle map at t = 0 and `inflated` its inflation by `radius`; `range`
   /// empty = global sensing (one slot), else a range in map units (one slot per agent).
-  MapKnowledge(const GridMap& map, std::shared_ptr<const GridMap> inflated, double radius, std::optional<double> range,
-               std::size_t agents);
+  MapKnowledge(const GridMap& map, const std::shared_ptr<const GridMap>& inflated, double radius,
+               std::optional<double> range, std::size_t agents);
 
   /// The true obstacle map.
   const GridMap& world() const { return world_; }
