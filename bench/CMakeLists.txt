@@ -23,3 +23,10 @@ mrta_module_options(bench_rounds)
 add_executable(bench_parallel bench_parallel.cpp)
 target_link_libraries(bench_parallel PRIVATE mrta_app mrta_io)
 mrta_module_options(bench_parallel)
+if(MRTA_BUILD_TESTS)
+  # tools/bench.sh's real-round step on a folder as `mrtasim run --dump-rounds` writes it.
+  add_test(NAME bench_rounds_reads_a_run_folder
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rounds_smoke_test.sh $<TARGET_FILE:mrtasim>
+                   $<TARGET_FILE:bench_rounds> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/rounds_smoke)
+  set_tests_properties(bench_rounds_reads_a_run_folder PROPERTIES TIMEOUT 120)
+endif()

@@ -69,11 +69,18 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
-// The round files of a folder (and its run-K subfolders), by run and time.
+// The round files (round-T.json) of a folder and its run-K subfolders, by run and time; the
+// run's other JSON files (run.json, the manifest) are not rounds.
+bool is_round_file(const fs::path& p) {
+  const std::string stem = p.stem().string();
+  return p.extension() == ".json" && stem.size() > 6 && stem.compare(0, 6, "round-") == 0 &&
+         stem.find_first_not_of("0123456789", 6) == std::string::npos;
+}
+
 std::vector<fs::path> round_files(const std::string& dir) {
   std::vector<fs::path> out;
   for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file() && e.path().extension() == ".json") out.push_back(e.path());
+    if (e.is_regular_file() && is_round_file(e.path())) out.push_back(e.path());
   auto key = [](const fs::path& p) {
     const std::string stem = p.stem().string();
     return std::make_pair(p.parent_path().string(), std::stoll(stem.substr(stem.find('-') + 1)));
