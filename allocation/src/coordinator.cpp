@@ -130,12 +130,15 @@ Coordinator::Coordinator(const AuctionDef& def, std::unique_ptr<WinnerSolver> so
 }
 
 Announcement Coordinator::announce(std::int64_t time, const std::vector<TaskInfo>& open) {
-  last_.time = time;
-  last_.tasks = open;
+  std::vector<TaskInfo> tasks = open;
   auto by_id = [](const TaskInfo& a, const TaskInfo& b) { return a.id < b.id; };
-  std::stable_sort(last_.tasks.begin(), last_.tasks.end(), by_id);
+  std::stable_sort(tasks.begin(), tasks.end(), by_id);
   auto same_id = [](const TaskInfo& a, const TaskInfo& b) { return a.id == b.id; };
-  last_.tasks.erase(std::unique(last_.tasks.begin(), last_.tasks.end(), same_id), last_.tasks.end());
+  tasks.erase(std::unique(tasks.begin(), tasks.end(), same_id), tasks.end());
+  const bool changed = !std::equal(tasks.begin(), tasks.end(), last_.tasks.begin(), last_.tasks.end(), same_id);
+  if (changed || time < last_.time) unchanged_since_ = time;
+  last_.time = time;
+  last_.tasks = std::move(tasks);
   // A look-up table when the ids are dense enough (they are numbered as tasks appear).
   dense_of_.clear();
   if (!last_.tasks.empty()) {
@@ -182,7 +185,10 @@ RoundOutcome Coordinator::allocate(const std::vector<AgentBids>& bids) {
   const SolveResult result = solve(problem, outcome);
   std::vector<std::size_t> winners;
   for (int j : result.chosen) winners.push_back(column_bid[static_cast<std::size_t>(j)]);
-  if (winners.empty() || def_.idle == "work") {
+  // Stalled: the open tasks have not changed for kStallSteps steps, so waiting agents would
+  // wait for ever (a lone winner can circle between two targets when the target is not kept).
+  const bool stalled = last_.time - unchanged_since_ >= kStallSteps;
+  if (winners.empty() || def_.idle == "work" || stalled) {
     const std::vector<std::size_t> picks = liveness_picks(valid, winners, problem.agents, problem.tasks);
     winners.insert(winners.end(), picks.begin(), picks.end());
     outcome.liveness_rule = !picks.empty();

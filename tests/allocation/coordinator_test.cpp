@@ -140,6 +140,35 @@ TEST(Coordinator, TaskIdsMapToTheirPositionWhateverTheirSpread) {
   EXPECT_EQ(empty->dense_index(3), -1);
 }
 
+// idle: wait. Agent 0 wins {1} (utility 200); agent 1's only bid, {2}, has utility -100, so it
+// waits, round after round, while the open tasks stay the same; once they have been the same
+// for kStallSteps steps it gets {2} (the liveness rule as with idle: work), and a change of the
+// open tasks (task 3 arrives) starts the count again.
+TEST(Coordinator, StalledRoundsAssignWaitingAgentsAsWithWork) {
+  AuctionDef def;
+  def.idle = "wait";
+  Coordinator c(def, nullptr);
+  const std::vector<AgentBids> bids = {{0, {{{1}, 100.0}}}, {1, {{{2}, 400.0}}}};
+  const auto agent1_at = [&](std::int64_t t, const std::vector<TaskId>& open) {
+    c.announce(t, tasks_with_ids(open));
+    return c.allocate(bids).assignments[1].bid;
+  };
+  constexpr std::int64_t stall = Coordinator::kStallSteps;
+  EXPECT_EQ(agent1_at(0, {1, 2}), -1);
+  EXPECT_EQ(agent1_at(stall - 5, {1, 2}), -1);
+  EXPECT_EQ(agent1_at(stall, {1, 2}), 0);
+  EXPECT_EQ(agent1_at(stall + 5, {1, 2}), 0);
+  EXPECT_EQ(agent1_at(stall + 10, {1, 2, 3}), -1);  // a task arrived: progress
+  EXPECT_EQ(agent1_at(2 * stall + 5, {1, 2, 3}), -1);
+  EXPECT_EQ(agent1_at(2 * stall + 10, {1, 2, 3}), 0);
+  EXPECT_EQ(agent1_at(2 * stall + 15, {1, 2}), -1);  // task 3 was done
+  // With idle: work the agent never waits.
+  AuctionDef work;
+  Coordinator w(work, nullptr);
+  w.announce(0, tasks_with_ids({1, 2}));
+  EXPECT_EQ(w.allocate(bids).assignments[1].bid, 0);
+}
+
 // Every single task costs more than R_t = 300: utilities agent 0: {1} -100, {2} -120;
 // agent 1: {1} -110, {2} -100. The optimum is empty, so the liveness rule assigns greedily,
 // best first, one bid per agent on free tasks: -100 ties between agent 0 bid 0 and agent 1

@@ -22,12 +22,17 @@ SolverDef solver_def(const AuctionDef& def, StopToken stop);
 /// Bids naming an unannounced task, naming a task twice, with no task or with a non-finite
 /// cost are dropped. Winners are the optimum of the set packing over the bids of positive
 /// utility. Liveness rule (docs/method.md): with `idle: work`, and with `idle: wait` when the
-/// packing assigns nothing, every agent left without a winner gets its best valid leftover
+/// packing assigns nothing or when the open tasks have not changed (no task done, expired or
+/// arrived) for kStallSteps steps, every agent left without a winner gets its best valid leftover
 /// bid on tasks nobody holds yet, even at utility <= 0: agents in order of their best such
 /// bid's utility (ties: lowest agent id, then lowest bid index), one bid each, so that a
 /// mission always makes progress. RoundOutcome::liveness_rule says when it assigned a bid.
 class Coordinator {
  public:
+  /// With `idle: wait`, steps without any change of the open tasks after which the liveness
+  /// rule assigns every idle agent as with `idle: work` (docs/method.md, "Liveness rule").
+  static constexpr std::int64_t kStallSteps = 2000;
+
   /// `solver` decides winners (null: make_solver(def.solver)); when it fails, the registry's
   /// fallback solver (fallback_solver()) is used and the round says so. `stop` ends a long fallback solve.
   Coordinator(const AuctionDef& def, std::unique_ptr<WinnerSolver> solver, StopToken stop = {});
@@ -48,6 +53,8 @@ class Coordinator {
   std::unique_ptr<WinnerSolver> solver_;
   std::unique_ptr<WinnerSolver> fallback_;
   Announcement last_;
+  /// Step from which the announced task ids have been what they are now.
+  std::int64_t unchanged_since_ = 0;
   /// Dense index of each announced task by id - lowest id (-1: not announced), or empty when the
   /// ids are too spread out for a table (then a binary search over last_.tasks).
   std::vector<std::int32_t> dense_of_;
