@@ -69,19 +69,13 @@ class BoundRatios(unittest.TestCase):
     def test_refusals_name_the_place(self):
         d = self.dir
         write(f"{d}/other/runs.csv", ["run,seed,makespan_steps", "0,99,150"])
-        r = run(f"A={d}/bound:o={d}/other")
-        self.assertEqual(r.returncode, 2)
-        self.assertIn("run 0 has seed 99", r.stderr)
-        r = run(f"A={d}/bound:x={d}/study#variant")
-        self.assertEqual(r.returncode, 2)
-        self.assertIn("a pick is axis=value", r.stderr)
-        r = run(f"A={d}/bound:x={d}/nowhere")
-        self.assertEqual(r.returncode, 2)
-        self.assertIn("nowhere/runs.csv: no such file", r.stderr)
-        r = run(f"A={d}/bound:x={d}/study#map=c")
-        self.assertEqual(r.returncode, 2)
-        self.assertIn("no run shares a run index", r.stderr)
-
+        for arg, message in [(f"A={d}/bound:o={d}/other", "run 0 has seed 99"),
+                             (f"A={d}/bound:x={d}/study#variant", "a pick is axis=value"),
+                             (f"A={d}/bound:x={d}/nowhere", "nowhere/runs.csv: no such file"),
+                             (f"A={d}/bound:x={d}/study#map=c", "no run shares a run index")]:
+            r = run(arg)
+            self.assertEqual(r.returncode, 2, arg)
+            self.assertIn(message, r.stderr)
 
 if __name__ == "__main__":
     unittest.main()
