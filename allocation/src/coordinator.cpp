@@ -186,7 +186,7 @@ RoundOutcome Coordinator::allocate(const std::vector<AgentBids>& bids) {
   std::vector<std::size_t> winners;
   for (int j : result.chosen) winners.push_back(column_bid[static_cast<std::size_t>(j)]);
   // Stalled: the open tasks have not changed for kStallSteps steps, so waiting agents would
-  // wait for ever (a lone winner can circle between two targets when the target is not kept).
+  // wait for ever (winners can keep turning between targets when the target is not kept).
   const bool stalled = last_.time - unchanged_since_ >= kStallSteps;
   if (winners.empty() || def_.idle == "work" || stalled) {
     const std::vector<std::size_t> picks = liveness_picks(valid, winners, problem.agents, problem.tasks);
