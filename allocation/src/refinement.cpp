@@ -121,8 +121,8 @@ void Refinement::drop_never_popped(int bundles) {
 // Every node's first score in one pass from the root outwards (a parent comes before its
 // children): a node's travel is its parent's plus its own segment, the very sum score() takes
 // from the agent outwards, so each value is bit for bit the one score() gives, and the pass
-// leaves the memo score() would leave. A node on a dead path is queued with 0 like an
-// unreachable score; run() drops it when it comes up.
+// leaves the memo score() would leave. A node on a dead path, or past the budget already on
+// its lower-bound travel, is not queued: run() would drop it unpriced when it came up.
 void Refinement::first_scores(const std::vector<TreeNode>& nodes) {
   travel_.resize(nodes.size());
   path_state_.resize(nodes.size());
@@ -135,7 +135,6 @@ void Refinement::first_scores(const std::vector<TreeNode>& nodes) {
     const PathState above = path_state_[n.parent];
     if (above == kDeadPath) {
       path_state_[v] = kDeadPath;
-      queue_.push_back(Entry{0.0, v});
       continue;
     }
     bool known = above == kAllKnown;
@@ -154,7 +153,6 @@ void Refinement::first_scores(const std::vector<TreeNode>& nodes) {
     if (dead) {
       if (known) memo_[v] = kDead;
       path_state_[v] = kDeadPath;
-      queue_.push_back(Entry{0.0, v});
       continue;
     }
     if (known) {
@@ -163,10 +161,10 @@ void Refinement::first_scores(const std::vector<TreeNode>& nodes) {
     }
     travel_[v] = travel;
     path_state_[v] = known ? kAllKnown : kSomeUnknown;
-    const bool affordable = !limited || limits_->affordable(travel);
-    const double value = affordable ? reward_[n.depth] - travel - penalty_[n.first] : 0.0;
+    if (limited && !limits_->affordable(travel)) continue;  // the true travel is longer still
+    const double value = reward_[n.depth] - travel - penalty_[n.first];
     queue_.push_back(Entry{value, v});
-    if (known && affordable) exact_.push_back(value);
+    if (known) exact_.push_back(value);
   }
 }
 
