@@ -20,13 +20,14 @@ if [ -z "$tidy" ]; then
 fi
 
 # Configuring only writes compile_commands.json (the project has no generated sources, so
-# nothing is built); ccache is the launcher, as for our other builds, if it is installed.
+# nothing is built), one entry per source (no unity batches); ccache is the launcher, as for our
+# other builds, if it is installed.
 launcher=()
 if command -v ccache >/dev/null; then
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 fi
 cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_EXPORT_COMPILE_COMMANDS=ON \
-  -DMRTA_BUILD_TESTS=OFF -DMRTA_BUILD_BENCH=OFF "${launcher[@]}" >/dev/null
+  -DMRTA_BUILD_TESTS=OFF -DMRTA_BUILD_BENCH=OFF -DCMAKE_UNITY_BUILD=OFF "${launcher[@]}" >/dev/null
 
 cd "$here"
 mapfile -t files < <(git ls-files 'engine/*.cpp' 'allocation/*.cpp' 'render/*.cpp' 'app/*.cpp' |

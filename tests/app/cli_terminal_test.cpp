@@ -25,7 +25,7 @@ using mrta::testing::run_stderr;
 using mrta::testing::run_stdout;
 using mrta::testing::slurp;
 
-fs::path scratch(const std::string& name) { return mrta::testing::scratch("mrtasim-term-", name); }
+fs::path term_scratch(const std::string& name) { return mrta::testing::scratch("mrtasim-term-", name); }
 
 const std::string kStudy = std::string(MRTA_SOURCE_DIR) + "/tests/study/data/tiny_study.yaml";
 
@@ -59,7 +59,7 @@ std::string fixed1(double v) {
 
 // The summary's mean and median of makespan agree with runs.csv; it names every output.
 TEST(CliSummary, RunPrintsTableAndOutputs) {
-  const fs::path out = scratch("summary");
+  const fs::path out = term_scratch("summary");
   const Output o = run_stderr("run " + data("small.yaml") + " --no-timing --out " + out.string());
   ASSERT_EQ(o.status, 0) << o.text;
   std::vector<double> m;
@@ -88,7 +88,7 @@ TEST(CliSummary, RunPrintsTableAndOutputs) {
 
 // --summary moves the table to stdout; --quiet prints nothing at all.
 TEST(CliSummary, SummaryFlagAndQuiet) {
-  const fs::path a = scratch("summary-stdout"), b = scratch("summary-quiet");
+  const fs::path a = term_scratch("summary-stdout"), b = term_scratch("summary-quiet");
   const Output on_stdout = run_stdout("run " + data("small.yaml") + " --runs 2 --summary --out " + a.string());
   ASSERT_EQ(on_stdout.status, 0) << on_stdout.text;
   EXPECT_TRUE(contains(on_stdout.text, "summary of small: 2 runs")) << on_stdout.text;
@@ -101,7 +101,7 @@ TEST(CliSummary, SummaryFlagAndQuiet) {
 
 // An aborting scenario is summarised by its completions.
 TEST(CliSummary, AbortedRunsReportCompletions) {
-  const fs::path out = scratch("summary-abort");
+  const fs::path out = term_scratch("summary-abort");
   const Output o = run_stderr("run " + data("small_dynamic.yaml") + " --no-render --out " + out.string());
   ASSERT_EQ(o.status, 0) << o.text;
   EXPECT_TRUE(contains(o.text, "completed (2 aborted)")) << o.text;
@@ -114,7 +114,7 @@ TEST(CliSummary, AbortedRunsReportCompletions) {
 
 // A study ends with one line per cell.
 TEST(CliSummary, StudyPrintsOneLinePerCell) {
-  const fs::path out = scratch("study-summary");
+  const fs::path out = term_scratch("study-summary");
   const Output listed = run_stdout("study " + kStudy + " --list");
   ASSERT_EQ(listed.status, 0);
   const Output o = run_stdout("study " + kStudy + " --no-render --summary --jobs 1 --out " + out.string());
@@ -132,7 +132,7 @@ TEST(CliSummary, StudyPrintsOneLinePerCell) {
 // A second run into the same folder is refused and changes nothing; --force replaces every
 // earlier output, stale snapshots of runs that no longer exist included.
 TEST(CliFolders, RunRefusesEarlierResultsUnlessForced) {
-  const fs::path out = scratch("refuse");
+  const fs::path out = term_scratch("refuse");
   const std::string args = "run " + data("small_dynamic.yaml") + " --quiet --no-timing --out " + out.string();
   ASSERT_EQ(run(args).status, 0);
   const std::string before = slurp(out / "runs.csv");
@@ -157,7 +157,7 @@ TEST(CliFolders, RunRefusesEarlierResultsUnlessForced) {
 
 // --resume runs only the missing runs: the tables equal those of one uninterrupted run.
 TEST(CliFolders, RunResumeCompletesTheTables) {
-  const fs::path whole = scratch("whole"), parts = scratch("parts");
+  const fs::path whole = term_scratch("whole"), parts = term_scratch("parts");
   const std::string base = "run " + data("small.yaml") + " --no-timing --out ";
   ASSERT_EQ(run(base + whole.string() + " --quiet").status, 0);
   ASSERT_EQ(run(base + parts.string() + " --quiet --runs 2").status, 0);
@@ -182,7 +182,7 @@ TEST(CliFolders, RunResumeCompletesTheTables) {
 // render writes into OUT/render/run-K, reports steps past the run's end, writes the last
 // frame only for `end`, and refuses a folder it already rendered into.
 TEST(CliRender, ReportsStepsPastTheEnd) {
-  const fs::path out = scratch("render-end");
+  const fs::path out = term_scratch("render-end");
   const fs::path dir = out / "render" / "run-0";
   const std::string args = "render " + data("small_dynamic.yaml") + " --out " + out.string();
   const Output past = run(args + " --at 0,500,900");
@@ -207,7 +207,7 @@ TEST(CliRender, ReportsStepsPastTheEnd) {
 
 // --video alone writes the video (the scenario has render.video off), and so does the key alone.
 TEST(CliRender, VideoAloneWritesTheVideo) {
-  const fs::path a = scratch("render-video"), b = scratch("render-video-key");
+  const fs::path a = term_scratch("render-video"), b = term_scratch("render-video-key");
   const std::string scenario = data("small.yaml") + " --set mission.max_steps=40";
   const Output flag = run("render " + scenario + " --video --out " + a.string());
   ASSERT_EQ(flag.status, 0) << flag.text;
@@ -222,7 +222,7 @@ TEST(CliRender, VideoAloneWritesTheVideo) {
 
 // Malformed --at lists are refused before anything runs.
 TEST(CliRender, MalformedStepListsRefused) {
-  const fs::path out = scratch("render-bad");
+  const fs::path out = term_scratch("render-bad");
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"0,,5", "error: --at: '0,,5' has an empty step: give steps as 0,100,250 (or end)\n"},
       {"0,5,", "error: --at: '0,5,' has an empty step: give steps as 0,100,250 (or end)\n"},
@@ -277,7 +277,7 @@ TEST(CliMessages, CommandLineMistakes) {
 
 // The YAML `seed` and --seed take the same range, with the same words.
 TEST(CliMessages, OneSeedRange) {
-  const fs::path out = scratch("seed-max");
+  const fs::path out = term_scratch("seed-max");
   const Output yaml = run("check " + data("small.yaml") + " --set seed=-1");
   EXPECT_EQ(yaml.status, 2);
   EXPECT_TRUE(contains(yaml.text, "seed must be an integer in 0..18446744073709551615, got -1")) << yaml.text;
@@ -291,7 +291,7 @@ TEST(CliMessages, OneSeedRange) {
 
 // A tab in a scenario's indentation is named as the cause, at its line and column.
 TEST(CliMessages, TabIndentationNamed) {
-  const fs::path dir = scratch("tab");
+  const fs::path dir = term_scratch("tab");
   fs::create_directories(dir);
   fs::copy_file(data("rooms.png"), dir / "rooms.png");
   std::ofstream(dir / "tab.yaml") << "name: tab\nmap: {image: rooms.png}\nagents: [[3.5, 3.5]]\nauction:\n"

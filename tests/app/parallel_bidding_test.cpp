@@ -23,7 +23,7 @@ using mrta::testing::Output;
 using mrta::testing::run;
 using mrta::testing::slurp;
 
-fs::path scratch(const std::string& name) { return mrta::testing::scratch("mrtasim-par-", name); }
+fs::path par_scratch(const std::string& name) { return mrta::testing::scratch("mrtasim-par-", name); }
 
 const std::string kPaperS1 = std::string(MRTA_SOURCE_DIR) + "/scenarios/paper/s1_map_a.yaml";
 // A slice of the paper's scenario 1 on map A: one run, its first 100 steps.
@@ -42,7 +42,7 @@ std::map<std::string, std::string> files_under(const fs::path& dir) {
 TEST(ParallelBidding, PaperSliceIsIdenticalWhateverTheThreads) {
   std::map<std::string, std::string> first;
   for (const char* threads : {"1", "2", "4"}) {
-    const fs::path out = scratch(std::string("slice") + threads);
+    const fs::path out = par_scratch(std::string("slice") + threads);
     const Output o = run(kSlice + " --dump-rounds --jobs 4 --threads " + threads + " --out " + out.string());
     ASSERT_EQ(o.status, 0) << o.text;
     const std::map<std::string, std::string> files = files_under(out);
@@ -79,7 +79,7 @@ std::string without_column(const std::string& csv, const std::string& name) {
 // A budget of 1 MiB per agent (two fields of map A) drops and rebuilds fields all the time,
 // yet runs.csv is the same bytes and rounds.csv differs only in the cells expanded.
 TEST(ParallelBidding, MemoryBudgetChangesNoResult) {
-  const fs::path a = scratch("unlimited"), b = scratch("budget");
+  const fs::path a = par_scratch("unlimited"), b = par_scratch("budget");
   ASSERT_EQ(run(kSlice + " --out " + a.string()).status, 0);
   const Output o = run(kSlice + " --set auction.field.memory_mb=1 --out " + b.string());
   ASSERT_EQ(o.status, 0) << o.text;
@@ -94,7 +94,7 @@ TEST(ParallelBidding, MemoryBudgetChangesNoResult) {
 
 // A bad memory budget names the file, line, column and key.
 TEST(ParallelBidding, BadMemoryBudgetNamesItsPlace) {
-  const fs::path dir = scratch("badbudget");
+  const fs::path dir = par_scratch("badbudget");
   fs::create_directories(dir);
   const fs::path file = dir / "budget.yaml";
   std::ofstream(file) << "map: {image: " << data("rooms.png") << "}\nagents: [[3, 3]]\ntasks: {initial: 2}\n"
@@ -111,7 +111,7 @@ TEST(ParallelBidding, BadMemoryBudgetNamesItsPlace) {
 
 // The summary after a run states the peak memory, and run.json records it (null without timing).
 TEST(ParallelBidding, PeakMemoryInSummaryAndManifest) {
-  const fs::path a = scratch("peak"), b = scratch("peak-notiming");
+  const fs::path a = par_scratch("peak"), b = par_scratch("peak-notiming");
   const Output o = run("run " + data("small.yaml") + " --runs 1 --no-render --out " + a.string());
   ASSERT_EQ(o.status, 0) << o.text;
   EXPECT_NE(o.text.find("peak memory: "), std::string::npos) << o.text;

@@ -19,7 +19,7 @@ using mrta::testing::Output;
 using mrta::testing::run;
 using mrta::testing::slurp;
 
-fs::path scratch(const std::string& name) { return mrta::testing::scratch("mrtasim-solve-", name); }
+fs::path solve_scratch(const std::string& name) { return mrta::testing::scratch("mrtasim-solve-", name); }
 
 // The text after "KEY: " on its line of `text`, or "" when absent.
 std::string field(const std::string& text, const std::string& key) {
@@ -38,7 +38,7 @@ std::string dumped_objective(const std::string& json) {
 // Every round of a run, dumped and solved again by `solve` with the run's solver (exact):
 // the same objective, digit for digit; CBC agrees to 1e-6.
 TEST(SolveCommand, DumpedRoundsSolveToTheRunsObjective) {
-  const fs::path out = scratch("roundtrip");
+  const fs::path out = solve_scratch("roundtrip");
   ASSERT_EQ(
       run("run " + data("small.yaml") + " --runs 1 --dump-rounds --quiet --no-render --out " + out.string()).status, 0);
   int rounds = 0;
@@ -79,7 +79,7 @@ const char* kAuction = R"({
 )";
 
 TEST(SolveCommand, CombinatorialAuctionKnownOptimumWithEverySolver) {
-  const fs::path dir = scratch("auction");
+  const fs::path dir = solve_scratch("auction");
   fs::create_directories(dir);
   const std::string file = (dir / "auction.json").string();
   std::ofstream(file) << kAuction;
@@ -102,7 +102,7 @@ TEST(SolveCommand, CombinatorialAuctionKnownOptimumWithEverySolver) {
 }
 
 TEST(SolveCommand, MalformedInputExitsTwoNamingThePlace) {
-  const fs::path dir = scratch("bad");
+  const fs::path dir = solve_scratch("bad");
   fs::create_directories(dir);
   const std::string file = (dir / "bad.json").string();
   std::ofstream(file) << "{\n  \"tasks\": [{\"id\": 1}],\n  \"agents\": [{\"id\": 0}],\n"

@@ -2,7 +2,6 @@
 // of distance fields that never holds more than its budget and answers every query exactly
 // as the planner without a budget does, on a committed map.
 #include "mrta/core/rng.hpp"
-#include "mrta/io/map_loader.hpp"
 #include "mrta/planning/distance_field.hpp"
 #include "mrta/planning/planners.hpp"
 #include "test_grids.hpp"
@@ -16,10 +15,7 @@
 namespace mrta::planning {
 namespace {
 
-std::shared_ptr<const GridMap> map_a() {
-  return std::make_shared<const GridMap>(
-      inflate(io::load_map_png(std::string(MRTA_SOURCE_DIR) + "/assets/maps/map_a.png"), 0.4));
-}
+using testing::map_a;
 
 using testing::queries;
 using testing::Query;

@@ -3,7 +3,6 @@
 // holder has it; and a field planner on a store answers, counts its work and keeps its memory
 // budget exactly as a planner building its own fields does.
 #include "mrta/planning/field_store.hpp"
-#include "mrta/io/map_loader.hpp"
 #include "mrta/planning/distance_field.hpp"
 #include "mrta/planning/planners.hpp"
 #include "test_grids.hpp"
@@ -23,10 +22,7 @@ namespace {
 using testing::queries;
 using testing::Query;
 
-std::shared_ptr<const GridMap> map_a() {
-  return std::make_shared<const GridMap>(
-      inflate(io::load_map_png(std::string(MRTA_SOURCE_DIR) + "/assets/maps/map_a.png"), 0.4));
-}
+using testing::map_a;
 
 std::vector<Cell> goals_of(const std::vector<Query>& qs) {
   std::vector<Cell> goals;

@@ -2,6 +2,7 @@
 // Small maps and an independent reference for the planning tests.
 #include "mrta/core/grid_map.hpp"
 #include "mrta/core/rng.hpp"
+#include "mrta/io/map_loader.hpp"
 #include "mrta/planning/astar.hpp"
 #include "mrta/planning/distance_field.hpp"
 #include "mrta/planning/grid_graph.hpp"
@@ -29,6 +30,12 @@ inline void PrintTo(const MoveCount& m, std::ostream* os) {
 }  // namespace mrta::planning
 
 namespace mrta::planning::testing {
+
+/// Committed map A inflated by the paper's agent radius (0.4 cells).
+inline std::shared_ptr<const GridMap> map_a() {
+  return std::make_shared<const GridMap>(
+      inflate(io::load_map_png(std::string(MRTA_SOURCE_DIR) + "/assets/maps/map_a.png"), 0.4));
+}
 
 /// A map drawn as text rows: '#' is blocked, anything else free.
 inline std::shared_ptr<const GridMap> grid(const std::vector<std::string>& rows) {

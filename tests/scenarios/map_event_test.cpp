@@ -1,6 +1,7 @@
 // Map events on the full system (the app's wiring, real bidders): paths replanned when a
 // passage closes, agents pushed out of new rock, tasks cut off and reopened, sensing ranges,
 // and the repaired caches giving the very run that planners without caches give.
+#include "app_sim.hpp"
 #include "mrta/allocation/methods.hpp"
 #include "mrta/app/wiring.hpp"
 #include "mrta/core/map_change.hpp"
@@ -14,6 +15,7 @@
 namespace mrta {
 namespace {
 
+using mrta::testing::make_sim;
 using sim::testing::rooms;
 using sim::testing::small_scenario;
 using sim::testing::walled;
@@ -24,12 +26,6 @@ MapEventDef rect_event(std::int64_t at, bool block, int x0, int y0, int x1, int 
   e.kind = block ? MapEventDef::Kind::Block : MapEventDef::Kind::Clear;
   e.x0 = x0, e.y0 = y0, e.x1 = x1, e.y1 = y1;
   return e;
-}
-
-std::unique_ptr<sim::Simulation> make_sim(const ScenarioDef& def, const GridMap& map, std::uint64_t seed = 1) {
-  app::SharedMaps maps = app::share_maps(map, def.map.agent_radius);
-  maps.changes = resolve_map_events(map, def.map.events, {});
-  return app::make_simulation(def, maps, seed, nullptr);
 }
 
 // 30x12, a wall along y = 5 for x in 4..24: the upper corridor joins the lower one at both ends.

@@ -1,6 +1,7 @@
 // The full system on small hand-made maps: the app's wiring (real bidders, the coordinator,
 // the engine's planner), so these check what allocation and the engine do together. The
 // engine alone is tested on fake allocation in tests/sim.
+#include "app_sim.hpp"
 #include "mrta/app/wiring.hpp"
 #include "test_worlds.hpp"
 
@@ -12,16 +13,11 @@
 namespace mrta {
 namespace {
 
+using mrta::testing::make_sim;
 using sim::testing::random_scenario;
 using sim::testing::rooms;
 using sim::testing::small_scenario;
 using sim::testing::walled;
-
-/// The app's Simulation on a hand-made map, the engine executing bundles with `engine_planner`.
-std::unique_ptr<sim::Simulation> make_sim(const ScenarioDef& def, const GridMap& map, std::uint64_t seed,
-                                          const std::string& engine_planner = "field") {
-  return app::make_simulation(def, app::share_maps(map, def.map.agent_radius), seed, nullptr, engine_planner);
-}
 
 // One agent at cell centre (2.5, 5.5), one task 10 cells to the right: either method bids on
 // it, the auction at t = 0 assigns it, the agent moves 1 px per step and completes it at
