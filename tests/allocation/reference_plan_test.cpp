@@ -7,6 +7,7 @@
 
 #include "mrta/core/rng.hpp"
 #include "mrta/planning/planners.hpp"
+#include "sweep.hpp"
 
 #include <gtest/gtest.h>
 
@@ -167,7 +168,8 @@ TEST(ReferencePlan, LengthToSteps) {
 // exceeds the optimum.
 TEST(ReferenceSearch, EqualsExhaustiveEnumerationOnSmallInstances) {
   int optimal_by_bound = 0, instances = 0;
-  for (std::uint64_t seed = 1; seed <= 6; ++seed)
+  const int seeds = mrta::testing::sweep(6, 2);
+  for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(seeds); ++seed)
     for (int n = 1; n <= 8; ++n)
       for (int m = 1; m <= (n <= 6 ? 4 : 3); ++m) {
         if (n == 8 && seed > 3) continue;  // keep the oracle's work small
@@ -185,13 +187,13 @@ TEST(ReferenceSearch, EqualsExhaustiveEnumerationOnSmallInstances) {
           ++instances;
         }
       }
-  EXPECT_GT(instances, 300);
+  EXPECT_GT(instances, 50 * seeds);
   EXPECT_GT(optimal_by_bound, 0);  // small instances often meet the bound and stop early
 }
 
 // On larger instances the bound stays below every plan the search finds, for every seed.
 TEST(ReferenceSearch, LowerBoundNeverExceedsTheBestPlan) {
-  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+  for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(mrta::testing::sweep(5, 2)); ++seed) {
     const ReferenceInstance plane = random_plane(4, 30, seed).build();
     const ReferenceInstance asym = random_asymmetric(3, 25, seed);
     for (const ReferenceInstance* p : {&plane, &asym}) {

@@ -3,6 +3,7 @@
 #include "mrta/allocation/coordinator.hpp"
 #include "mrta/allocation/winner_solver.hpp"
 #include "mrta/core/rng.hpp"
+#include "sweep.hpp"
 
 #include <gtest/gtest.h>
 
@@ -251,7 +252,9 @@ TYPED_TEST(SolverContract, ExhaustedBudgetReportsAValidBound) {
       EXPECT_TRUE(feasible(p, r.chosen)) << "instance " << i << " budget " << budget;
       EXPECT_LE(r.objective, best.objective + 1e-6) << "instance " << i << " budget " << budget;
       EXPECT_GE(r.bound, best.objective - 1e-6) << "instance " << i << " budget " << budget;
-      if (r.status == SolveStatus::Optimal) EXPECT_NEAR(r.objective, best.objective, 1e-6);
+      if (r.status == SolveStatus::Optimal) {
+        EXPECT_NEAR(r.objective, best.objective, 1e-6);
+      }
       const double gap = relative_gap(r);
       EXPECT_GE(gap, 0.0);
       EXPECT_LE(gap, 1.0);
@@ -289,7 +292,7 @@ TEST(SolverAgreement, CbcAndExactReachTheSameOptimum) {
   Rng rng(2024);
   auto cbc = make_solver("cbc");
   auto exact = make_solver("exact");
-  for (int i = 0; i < 200; ++i) {
+  for (int i = 0; i < mrta::testing::sweep(200, 60); ++i) {
     WdpProblem p;
     if (i % 4 == 3) {
       p = clustered_problem(rng, 8, 10 + static_cast<int>(rng.below(20)), 20 + static_cast<int>(rng.below(100)));

@@ -9,6 +9,7 @@
 
 #include "bidder_fixtures.hpp"
 #include "grid_test_cost.hpp"
+#include "sweep.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -305,7 +306,7 @@ struct RandomWorld {
 
 TEST(Ssi, MatchesTheFromScratchOracle) {
   int reordered = 0;  // paths whose order is not the award order: front and middle insertions ran
-  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+  for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(mrta::testing::sweep(8, 3)); ++seed) {
     for (const SsiOptions& o :
          {kMiniSum, kMiniMax, SsiOptions{SsiObjective::MiniSum, 4}, SsiOptions{SsiObjective::MiniMax, 3}}) {
       const RandomWorld w(seed, 3, 24);

@@ -5,6 +5,7 @@
 #include "mrta/io/map_loader.hpp"
 #include "mrta/planning/astar.hpp"
 #include "mrta/planning/distance_field.hpp"
+#include "sweep.hpp"
 #include "test_grids.hpp"
 
 #include <gtest/gtest.h>
@@ -90,7 +91,7 @@ TEST_P(RepairOnAssetMap, RandomChangesMatchRebuild) {
   AStarTravelCost astar_cost(inflated);
   for (const Cell& g : goals) field_cost.cost(free0[rng.below(free0.size())], g);  // cache the goals' fields
   std::uint64_t relabelled = 0;
-  for (int change = 0; change < 10; ++change) {
+  for (int change = 0; change < mrta::testing::sweep(10, 4); ++change) {
     const int x = static_cast<int>(rng.below(static_cast<std::uint64_t>(raw.width())));
     const int y = static_cast<int>(rng.below(static_cast<std::uint64_t>(raw.height())));
     const int w = 1 + static_cast<int>(rng.below(15));
