@@ -29,31 +29,41 @@ std::uint64_t agent_key(int agent) { return splitmix(2 * static_cast<std::uint64
 class SetTable {
  public:
   SetTable(const WdpProblem& problem, const std::vector<int>& columns)
-      : slots_(std::bit_ceil(2 * columns.size() + 2), -1), mask_(slots_.size() - 1) {
+      : slots_(std::bit_ceil(2 * columns.size() + 2), -1),
+        mask_(slots_.size() - 1),
+        keys_(static_cast<std::size_t>(problem.tasks)) {
+    for (std::size_t t = 0; t < keys_.size(); ++t) keys_[t] = task_key(static_cast<int>(t));
     std::size_t total = 0;
     for (int c : columns) total += problem.columns[static_cast<std::size_t>(c)].tasks.size();
-    tasks_.reserve(total);
-    sets_.reserve(columns.size());
-    for (int c : columns) {
-      const WdpColumn& col = problem.columns[static_cast<std::size_t>(c)];
-      const std::size_t first = tasks_.size();
+    // Written through plain pointers into storage sized up front: growing a vector a task at
+    // a time kept its end in memory across the loop and was most of this function's time.
+    tasks_.resize(total);
+    sets_.resize(columns.size());
+    std::uint32_t first = 0;
+    for (std::size_t k = 0; k < columns.size(); ++k) {
+      const WdpColumn& col = problem.columns[static_cast<std::size_t>(columns[k])];
+      const int* in = col.tasks.data();
+      const std::size_t n = col.tasks.size();
+      int* set = tasks_.data() + first;
       std::uint64_t h = agent_key(col.agent);
-      for (int t : col.tasks) {
-        h ^= task_key(t);
+      for (std::size_t j = 0; j < n; ++j) {
+        const int t = in[j];
+        h ^= keys_[static_cast<std::size_t>(t)];
         // Insertion sort: bundles hold a handful of tasks.
-        std::size_t i = tasks_.size();
-        tasks_.push_back(t);
-        for (; i > first && tasks_[i - 1] > t; --i) tasks_[i] = tasks_[i - 1];
-        tasks_[i] = t;
+        std::size_t i = j;
+        for (; i > 0 && set[i - 1] > t; --i) set[i] = set[i - 1];
+        set[i] = t;
       }
-      sets_.push_back(
-          Set{h, col.agent, static_cast<std::uint32_t>(first), static_cast<std::uint32_t>(col.tasks.size())});
+      sets_[k] = Set{h, col.agent, first, static_cast<std::uint32_t>(n)};
+      first += static_cast<std::uint32_t>(n);
     }
   }
 
   /// Sorted tasks of the k-th given column.
   std::span<const int> tasks(std::size_t k) const { return {tasks_.data() + sets_[k].first, sets_[k].size}; }
   std::uint64_t hash(std::size_t k) const { return sets_[k].hash; }
+  /// The hash word of task `t` (0 <= t < the problem's tasks).
+  std::uint64_t key(int t) const { return keys_[static_cast<std::size_t>(t)]; }
   int agent(std::size_t k) const { return sets_[k].agent; }
 
   /// The slot holding (agent, `tasks` less `skip`) with hash `h` (skip -1: none), or the
@@ -97,6 +107,7 @@ class SetTable {
   std::vector<Set> sets_;
   std::vector<int> slots_;
   std::size_t mask_;
+  std::vector<std::uint64_t> keys_;  // task_key of every task
 };
 
 }  // namespace
@@ -119,7 +130,7 @@ std::vector<int> undominated_columns(const WdpProblem& problem, const std::vecto
     const std::span<const int> tasks = table.tasks(k);
     bool dominated = false;
     for (std::size_t i = 0; i < tasks.size() && tasks.size() > 1 && !dominated; ++i) {
-      const int other = table.at(table.find(table.hash(k) ^ task_key(tasks[i]), table.agent(k), tasks, tasks[i]));
+      const int other = table.at(table.find(table.hash(k) ^ table.key(tasks[i]), table.agent(k), tasks, tasks[i]));
       dominated = other >= 0 && value(static_cast<std::size_t>(other)) > value(k) + tolerance;
     }
     if (!dominated) out.push_back(columns[k]);

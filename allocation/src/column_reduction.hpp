@@ -15,6 +15,7 @@ namespace mrta::allocation {
 /// `tolerance` higher on its task set less one task (swapping it for that bid keeps a
 /// packing a packing and raises its value). Both keep every strictly better packing, so
 /// the optimum and, when it is unique within `tolerance`, the chosen packing stay the same.
+/// `problem` must have passed check_problem (agents and tasks in range).
 std::vector<int> undominated_columns(const WdpProblem& problem, const std::vector<int>& columns, double tolerance);
 
 }  // namespace mrta::allocation

@@ -31,7 +31,10 @@ RoundOutcome SealedBidAuction::run_round(const Announcement& announcement, Round
     sets[i] = agents_[i].bid(sent);
     log.agents[i].agent_ms = now() - t0;
   });
+  // The bids go to the coordinator and then into the round's log: moved, not copied (1500 an
+  // agent a round in the paper's method); the outcome refers to bids by index only.
   std::vector<AgentBids> bids;
+  bids.reserve(agents_.size());
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     BidSet& set = sets[i];
     AgentRoundLog& a = log.agents[i];
@@ -41,14 +44,15 @@ RoundOutcome SealedBidAuction::run_round(const Announcement& announcement, Round
     a.figures.set("tree_ms", set.stats.tree_ms);
     a.figures.set("refine_ms", set.stats.refine_ms);
     a.figures.set("tree_nodes", static_cast<double>(set.stats.tree_nodes));
+    a.utilities.reserve(a.utilities.size() + set.bids.size());
     for (const Bid& b : set.bids) a.utilities.push_back(coordinator_.bundle_reward(b.tasks.size()) - b.cost);
-    bids.push_back(AgentBids{static_cast<AgentId>(i), set.bids});
-    a.bids = std::move(set.bids);
+    bids.push_back(AgentBids{static_cast<AgentId>(i), std::move(set.bids)});
     a.details = std::move(set.details);
   }
   const double t0 = now();
   RoundOutcome outcome = coordinator_.allocate(bids);
   log.coordinator_ms = now() - t0;
+  for (std::size_t i = 0; i < agents_.size(); ++i) log.agents[i].bids = std::move(bids[i].bids);
   return outcome;
 }
 
