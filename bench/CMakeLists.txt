@@ -29,4 +29,9 @@ if(MRTA_BUILD_TESTS)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rounds_smoke_test.sh $<TARGET_FILE:mrtasim>
                    $<TARGET_FILE:bench_rounds> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/rounds_smoke)
   set_tests_properties(bench_rounds_reads_a_run_folder PROPERTIES TIMEOUT 120)
+  # tools/bench.sh --quick on this build (short Google Benchmark runs, the 4-agent rounds).
+  add_test(NAME bench_sh_quick
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_sh_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/bench_sh_quick)
+  set_tests_properties(bench_sh_quick PROPERTIES TIMEOUT 600 COST 40)
 endif()

@@ -59,7 +59,8 @@ void BM_VideoEncode640(benchmark::State& state) {
     frames.push_back(renderer.draw(scene.snapshot));
   }
   const std::string path = scratch_file("video.mp4");
-  VideoWriter writer(path, 640, 640, 30);
+  // The frame's own size: the drawing adds a status bar below the 640x640 map.
+  VideoWriter writer(path, frames.front().width, frames.front().height, 30);
   std::size_t k = 0;
   for (auto _ : state) writer.add(frames[k++ % frames.size()]);
   writer.close();

@@ -33,19 +33,22 @@ if [ "$compile" = 1 ]; then
   cmake --build "$build" -j "$(nproc 2>/dev/null || echo 2)" --target $targets bench_rounds mrtasim
 fi
 
+rounds="$(mktemp -d)"
+trap 'rm -rf "$rounds"' EXIT
 min_time=""
 [ "$quick" = 1 ] && min_time="--benchmark_min_time=0.01"
+# Each target writes JSON, which tools/bench_csv.py turns into CSV: Google Benchmark's own CSV
+# writer aborts when one binary's benchmarks report different counters, as ours do.
 for t in $targets; do
   echo "== $t" >&2
   # shellcheck disable=SC2086
-  "$build/bench/$t" --benchmark_out="$out/$t.csv" --benchmark_out_format=csv $min_time >/dev/null
+  "$build/bench/$t" --benchmark_out="$rounds/$t.json" --benchmark_out_format=json $min_time >/dev/null
+  /usr/bin/python3 "$here/tools/bench_csv.py" "$rounds/$t.json" "$out/$t.csv"
 done
 
 # Real rounds: dump the rounds of the workloads, then solve each with every solver in one
 # process. 4x50 is the paper's scenario 1 on map A (one run); the larger ones live in
 # bench/scenarios/.
-rounds="$(mktemp -d)"
-trap 'rm -rf "$rounds"' EXIT
 dump() {  # NAME SCENARIO [--set ...]
   local name="$1" scenario="$2"
   shift 2

@@ -18,3 +18,7 @@ set_tests_properties(tools_scale_table PROPERTIES TIMEOUT 300)
 add_test(NAME tools_bound_ratios
          COMMAND ${MRTA_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bound_ratios_test.py)
 set_tests_properties(tools_bound_ratios PROPERTIES TIMEOUT 120)
+# tools/bench_csv.py: Google Benchmark JSON to CSV with every run's counters (tools/bench.sh).
+add_test(NAME tools_bench_csv
+         COMMAND ${MRTA_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bench_csv_test.py)
+set_tests_properties(tools_bench_csv PROPERTIES TIMEOUT 120)

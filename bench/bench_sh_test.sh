@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# tools/bench.sh --quick on a built tree: every Google Benchmark target leaves a CSV with its
+# runs (none failed), the 4-agent rounds are solved by both solvers and proved optimal, and
+# machine.txt says what ran.
+# Usage: bench_sh_test.sh SOURCE_DIR BUILD_DIR WORK_DIR
+set -euo pipefail
+src="$1" build="$2" work="$3"
+rm -rf "$work"
+bash "$src/tools/bench.sh" --quick --no-build --build "$build" --out "$work" >"$work.log" 2>&1 ||
+  { cat "$work.log" >&2; echo "tools/bench.sh failed" >&2; exit 1; }
+targets=$(sed -n 's/^mrta_add_bench(\([a-z_]*\) .*/\1/p' "$src/bench/CMakeLists.txt")
+[ -n "$targets" ] || { echo "no bench targets found" >&2; exit 1; }
+for t in $targets; do
+  csv="$work/$t.csv"
+  [ -s "$csv" ] || { echo "$t: no CSV" >&2; exit 1; }
+  runs=$(sed -n '/^name,iterations/,$p' "$csv" | tail -n +2 | wc -l)
+  [ "$runs" -ge 1 ] || { echo "$t: no runs in its CSV" >&2; exit 1; }
+  failed=$(sed -n '/^name,iterations/,$p' "$csv" | tail -n +2 | awk -F, '$6 == "true"' | wc -l)
+  [ "$failed" = 0 ] || { echo "$t: $failed runs failed" >&2; exit 1; }
+  echo "$t: $runs runs"
+done
+for solver in exact cbc; do
+  line=$(grep "^4x50,$solver," "$work/rounds_summary.csv") || { echo "no 4x50 $solver summary" >&2; exit 1; }
+  rounds=$(echo "$line" | cut -d, -f3)
+  optimal=$(echo "$line" | cut -d, -f7)
+  [ "$rounds" -ge 100 ] && [ "$optimal" = "$rounds" ] ||
+    { echo "4x50 $solver: $optimal of $rounds rounds optimal" >&2; exit 1; }
+done
+grep -q '^commit: ' "$work/machine.txt" || { echo "machine.txt has no commit" >&2; exit 1; }
+echo "ok"
