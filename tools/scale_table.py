@@ -3,7 +3,7 @@
 turns the rounds into the table and log-log plot of docs/performance.md, "Scaling".
 
     /usr/bin/python3 tools/scale_table.py run STUDY.yaml --mrtasim build/app/mrtasim --out DIR
-                                          [--jobs 2] [--cells REGEX] [--runs N]
+                                          [--jobs 2] [--threads T] [--cells REGEX] [--runs N]
     /usr/bin/python3 tools/scale_table.py table DIR... [--plot FILE.png]
 
 `run` lists the study's cells (`mrtasim study --list`) and runs each as its own
@@ -13,7 +13,11 @@ and the rounds.csv columns of docs/outputs.md) and DIR/resources.csv (per cell: 
 and system CPU seconds, elapsed seconds). A cell already in DIR/resources.csv is skipped, so an
 interrupted `run` continues where it stopped; a cell that fails (say, killed at a `ulimit -v`
 memory cap) is reported on stderr, the others still run, and the exit status is 1. `--cells` keeps the cells whose name matches;
-`--runs N` runs at most N runs of each cell (the first N, as the study would).
+`--runs N` runs at most N runs of each cell (the first N, as the study would). `--threads T`
+runs a cell's runs one after another, each bidding on T threads (`mrtasim run --jobs T
+--threads T`), so that a round's times are those of one run with T cores; without it
+`mrtasim run` splits the cores between the cell's runs (docs/performance.md, "Threads and
+cores").
 
 `table` reads DIR/rounds.csv of each DIR (their cells together) (a `mrtasim study` folder works too; it then has no memory
 column unless DIR/resources.csv exists), prints the markdown table and the log-log slopes, and
@@ -350,13 +354,15 @@ def _append(path, header, line):
         f.write(line + "\n")
 
 
-def run_cell(mrtasim, out, cell, scenario, overrides, runs):
+def run_cell(mrtasim, out, cell, scenario, overrides, runs, threads=None):
     """Runs one cell under /usr/bin/time; returns (resources line, rounds lines)."""
     folder = os.path.join(out, "cells", cell)
     os.makedirs(folder, exist_ok=True)
     timing = os.path.join(folder, "time.txt")
     cmd = ["/usr/bin/time", "-o", timing, "-f", TIME_FORMAT, mrtasim, "run", scenario, "--runs", str(runs),
            "--out", folder, "--force", "--no-render"] + overrides
+    if threads:
+        cmd += ["--jobs", str(threads), "--threads", str(threads)]
     done = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     if done.returncode != 0:
         raise InputError(f"cell {cell}: {' '.join(shlex.quote(c) for c in cmd)}\n{done.stderr.strip()}")
@@ -387,7 +393,7 @@ def run(args):
                     return
                 cell = todo.pop(0)
             try:
-                res, header, lines = run_cell(args.mrtasim, args.out, *cell)
+                res, header, lines = run_cell(args.mrtasim, args.out, *cell, threads=args.threads)
             except InputError as e:  # e.g. killed at a memory limit: the other cells still run
                 with lock:
                     errors.append(str(e))
@@ -421,6 +427,7 @@ def main(argv=None):
     r.add_argument("--jobs", type=int, default=1)
     r.add_argument("--cells", help="only the cells whose name matches this regular expression")
     r.add_argument("--runs", type=int, help="at most this many runs per cell")
+    r.add_argument("--threads", type=int, help="one run at a time, bidding on this many threads")
     t = sub.add_parser("table", help="print the table and slopes of a folder")
     t.add_argument("folders", nargs="+")
     t.add_argument("--plot", help="write the log-log plot to this PNG")

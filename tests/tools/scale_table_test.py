@@ -147,6 +147,15 @@ class RunCells(unittest.TestCase):
                                   "--cells", "agents=2"])
             with open(os.path.join(out, "rounds.csv"), encoding="utf-8") as f:
                 self.assertEqual(f.read(), before)
+            # --threads: the runs one after another on two bidding threads; the same rounds.
+            out2 = os.path.join(work, "out2")
+            with contextlib.redirect_stdout(io.StringIO()):
+                self.assertEqual(scale_table.main(["run", os.path.join(work, "study.yaml"), "--mrtasim", MRTASIM,
+                                                   "--out", out2, "--threads", "2", "--cells", "agents=2"]), 0)
+            rows2 = scale_table.summarize(out2)
+            self.assertEqual([r[0] for r in rows2], [("a", 2, 5), ("a", 2, 9)])
+            for _, _, s, _ in rows2:
+                self.assertEqual((s["runs"], s["first_n"], s["later_n"]), (2, 2, 4))
         finally:
             shutil.rmtree(work)
 
