@@ -6,7 +6,9 @@
 set -euo pipefail
 src="$1" build="$2" work="$3"
 rm -rf "$work"
-bash "$src/tools/bench.sh" --quick --no-build --build "$build" --out "$work" >"$work.log" 2>&1 ||
+# The whole-mission benchmarks (a run of a paper scenario per iteration, fixed iteration
+# counts) are left out but one, and the 16-agent SSI rounds, so that the test stays short.
+MRTA_BENCH_FILTER='-^S1MapA|^S1MapC|Selective9|Mission|/16/200' bash "$src/tools/bench.sh" --quick --no-build --build "$build" --out "$work" >"$work.log" 2>&1 ||
   { cat "$work.log" >&2; echo "tools/bench.sh failed" >&2; exit 1; }
 targets=$(sed -n 's/^mrta_add_bench(\([a-z_]*\) .*/\1/p' "$src/bench/CMakeLists.txt")
 [ -n "$targets" ] || { echo "no bench targets found" >&2; exit 1; }
@@ -23,7 +25,7 @@ for solver in exact cbc; do
   line=$(grep "^4x50,$solver," "$work/rounds_summary.csv") || { echo "no 4x50 $solver summary" >&2; exit 1; }
   rounds=$(echo "$line" | cut -d, -f3)
   optimal=$(echo "$line" | cut -d, -f7)
-  [ "$rounds" -ge 100 ] && [ "$optimal" = "$rounds" ] ||
+  [ "$rounds" -ge 15 ] && [ "$optimal" = "$rounds" ] ||
     { echo "4x50 $solver: $optimal of $rounds rounds optimal" >&2; exit 1; }
 done
 grep -q '^commit: ' "$work/machine.txt" || { echo "machine.txt has no commit" >&2; exit 1; }

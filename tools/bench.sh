@@ -6,7 +6,9 @@
 #   OUT/rounds_summary.csv  per workload and solver: median, p95, max ms, optimal rounds, worst gap
 #   OUT/machine.txt         what it ran on (cores, CPU, commit)
 # Usage: bash tools/bench.sh [--build DIR] [--out DIR] [--quick] [--no-build]
-#   --quick: short Google Benchmark runs and only the 4-agent rounds (a smoke test, not a reference).
+#   --quick: short Google Benchmark runs and only the first 20 of the 4-agent rounds (a smoke
+#            test, not a reference).
+#   MRTA_BENCH_FILTER=F: a Google Benchmark filter for every target (`-REGEX` leaves out matches).
 # Compare two result folders with: python3 tools/bench_compare.py OLD_DIR NEW_DIR
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -37,12 +39,14 @@ rounds="$(mktemp -d)"
 trap 'rm -rf "$rounds"' EXIT
 min_time=""
 [ "$quick" = 1 ] && min_time="--benchmark_min_time=0.01"
+filter=()
+[ -n "${MRTA_BENCH_FILTER:-}" ] && filter=("--benchmark_filter=$MRTA_BENCH_FILTER")
 # Each target writes JSON, which tools/bench_csv.py turns into CSV: Google Benchmark's own CSV
 # writer aborts when one binary's benchmarks report different counters, as ours do.
 for t in $targets; do
   echo "== $t" >&2
   # shellcheck disable=SC2086
-  "$build/bench/$t" --benchmark_out="$rounds/$t.json" --benchmark_out_format=json $min_time >/dev/null
+  "$build/bench/$t" --benchmark_out="$rounds/$t.json" --benchmark_out_format=json $min_time "${filter[@]}" >/dev/null
   /usr/bin/python3 "$here/tools/bench_csv.py" "$rounds/$t.json" "$out/$t.csv"
 done
 
@@ -56,7 +60,9 @@ dump() {  # NAME SCENARIO [--set ...]
   "$build/app/mrtasim" run "$scenario" --runs 1 --jobs 1 --dump-rounds --no-render --no-timing --quiet \
     --out "$rounds/$name" "$@"
 }
-dump 4x50 "$here/scenarios/paper/s1_map_a.yaml"
+quick_steps=()
+[ "$quick" = 1 ] && quick_steps=(--set mission.max_steps=100)
+dump 4x50 "$here/scenarios/paper/s1_map_a.yaml" "${quick_steps[@]}"
 "$build/bench/bench_rounds" --solvers exact,cbc --out "$out/rounds.csv" "$rounds/4x50" >"$out/rounds_summary.csv"
 if [ "$quick" = 0 ]; then
   # The large rounds with the bench scenarios' budget (20000 nodes). CBC needs minutes per
