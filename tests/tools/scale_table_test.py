@@ -129,16 +129,20 @@ class RunCells(unittest.TestCase):
                 f.write("name: tiny\nscenario: base.yaml\naxes:\n  map: {a: {}}\n"
                         "  agents:\n    '1': {}\n    '2': {set: ['agents=[[18,16],[300,20]]']}\n"
                         "  tasks:\n    '5': {}\n    '9': {set: [tasks.initial=9]}\n")
+
+            def run_two_agent_cells(out, *options):
+                with contextlib.redirect_stdout(io.StringIO()):
+                    self.assertEqual(scale_table.main(["run", os.path.join(work, "study.yaml"), "--mrtasim", MRTASIM,
+                                                       "--out", out, *options, "--cells", "agents=2"]), 0)
+                rows = scale_table.summarize(out)
+                self.assertEqual([r[0] for r in rows], [("a", 2, 5), ("a", 2, 9)])
+                for _, _, s, res in rows:
+                    # Steps 0..11 with period 5: rounds at 0, 5 and 10 in each of the two runs.
+                    self.assertEqual((s["runs"], s["first_n"], s["later_n"]), (2, 2, 4))
+                    self.assertGreater(res["max_rss_kib"], 1000)
+
             out = os.path.join(work, "out")
-            with contextlib.redirect_stdout(io.StringIO()):
-                self.assertEqual(scale_table.main(["run", os.path.join(work, "study.yaml"), "--mrtasim", MRTASIM,
-                                                   "--out", out, "--jobs", "2", "--cells", "agents=2"]), 0)
-            rows = scale_table.summarize(out)
-            self.assertEqual([r[0] for r in rows], [("a", 2, 5), ("a", 2, 9)])
-            for _, _, s, res in rows:
-                # Steps 0..11 with period 5: rounds at 0, 5 and 10 in each of the two runs.
-                self.assertEqual((s["runs"], s["first_n"], s["later_n"]), (2, 2, 4))
-                self.assertGreater(res["max_rss_kib"], 1000)
+            run_two_agent_cells(out, "--jobs", "2")
             # A second `run` skips the cells already done and adds no rows.
             with open(os.path.join(out, "rounds.csv"), encoding="utf-8") as f:
                 before = f.read()
@@ -148,14 +152,7 @@ class RunCells(unittest.TestCase):
             with open(os.path.join(out, "rounds.csv"), encoding="utf-8") as f:
                 self.assertEqual(f.read(), before)
             # --threads: the runs one after another on two bidding threads; the same rounds.
-            out2 = os.path.join(work, "out2")
-            with contextlib.redirect_stdout(io.StringIO()):
-                self.assertEqual(scale_table.main(["run", os.path.join(work, "study.yaml"), "--mrtasim", MRTASIM,
-                                                   "--out", out2, "--threads", "2", "--cells", "agents=2"]), 0)
-            rows2 = scale_table.summarize(out2)
-            self.assertEqual([r[0] for r in rows2], [("a", 2, 5), ("a", 2, 9)])
-            for _, _, s, _ in rows2:
-                self.assertEqual((s["runs"], s["first_n"], s["later_n"]), (2, 2, 4))
+            run_two_agent_cells(os.path.join(work, "out2"), "--threads", "2")
         finally:
             shutil.rmtree(work)
 
