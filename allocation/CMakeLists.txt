@@ -12,6 +12,7 @@ add_library(mrta_allocation
   src/set_packing.cpp
   src/lagrangian.cpp
   src/lp_relaxation.cpp
+  src/clique_cuts.cpp
   src/local_search.cpp
   src/column_reduction.cpp
   src/memo_table.cpp

@@ -41,10 +41,10 @@ constexpr std::int64_t kPlainBudget = 1000;   // nodes searched with p = 0 befor
 constexpr std::size_t kRepriceDepth = 2;      // subtrees at levels 1..2 get their own prices
 constexpr std::size_t kRepriceMinAgents = 3;  // ... while at least this many agents remain
 constexpr DescentDef kRootDescent{300, 5};
-constexpr DescentDef kLpDescent{30, 3};  // heuristics around the LP prices
-constexpr int kLpIterations = 100000;    // simplex pivots at most
-constexpr int kImprovePasses = 20;       // local search sweeps over the agents
-constexpr int kImproveCandidates = 30;   // columns tried per agent and sweep
+constexpr DescentDef kLpDescent{30, 3};                                      // heuristics around the LP prices
+constexpr LpDef kRootLp{100000, 10, 1500, CliqueDef{0.02, 100, 300}, true};  // see lp_relaxation.hpp
+constexpr int kImprovePasses = 20;                                           // local search sweeps over the agents
+constexpr int kImproveCandidates = 30;                                       // columns tried per agent and sweep
 constexpr DescentDef kNodeDescent{30, 3};
 
 /// Task prices of one subtree and what follows from them.
@@ -93,6 +93,13 @@ class Search {
   bool run(std::int64_t node_cap);
   /// Keeps a packing (pool columns) if it beats the incumbent.
   void offer(const std::vector<int>& columns);
+  /// Takes over another search's incumbent and node count (the same columns, in the same
+  /// order, over a pool with more rows).
+  void continue_from(const Search& other) {
+    best_ = other.best_;
+    best_choice_ = other.best_choice_;
+    nodes_ = other.nodes_;
+  }
 
   double best() const { return best_; }
   const std::vector<int>& best_choice() const { return best_choice_; }
@@ -309,12 +316,11 @@ std::vector<double> reduced_values(const ColumnPool& pool, const std::vector<dou
   return reduced;
 }
 
-/// Root prices, and their bound: the LP duals when Clp solves the relaxation, else a long
-/// descent. Incumbents are offered on the way: the LP solution rounded (columns by
-/// decreasing x, then by reduced value), and the descent's picks packed by value and (every
-/// tenth iteration) all columns packed by reduced value.
-Descent root_prices(const ColumnPool& pool, Search& search) {
-  const LpSolution lp = solve_lp_relaxation(pool, kLpIterations);
+/// Root prices over `pool`, and their bound: the LP duals when Clp solves the relaxation,
+/// else a long descent. Incumbents are offered on the way: the LP solution rounded (columns
+/// by decreasing x, then by reduced value), the LP dive's packing, and the descent's picks
+/// packed by value and (every tenth iteration) all columns packed by reduced value.
+Descent root_prices(const ColumnPool& pool, const LpSolution& lp, Search& search) {
   std::vector<int> all(pool.value.size());
   std::iota(all.begin(), all.end(), 0);
   auto heuristics = [&](const std::vector<double>& p, const std::vector<int>& pick, int it) {
@@ -333,6 +339,7 @@ Descent root_prices(const ColumnPool& pool, Search& search) {
     std::vector<double> key(reduced.size());
     for (std::size_t c = 0; c < key.size(); ++c) key[c] = lp.x[c] * spread + reduced[c];
     search.offer(pack_greedily(pool, all, key));
+    search.offer(lp.dive);
     Descent d = descend(
         pool, pool.by_agent, lp.prices, kLpDescent, [&] { return search.best(); }, heuristics);
     if (lp.bound < d.bound) d = Descent{lp.prices, lp.bound};
@@ -366,26 +373,35 @@ SolveResult ExactSolver::solve(const WdpProblem& problem) {
   const std::int64_t limit = std::max<std::int64_t>(def_.budget, 0);
   bool done = search.run(std::min(limit, kPlainBudget));
   double bound = search.open_bound();
+  const Search* last = &search;
+  std::optional<LpSolution> lp;
+  std::optional<Search> priced;
   if (!done) {
-    // The root descent runs even when no budget is left for a second search: its bound
-    // (and its incumbents) are what an exhausted budget reports.
-    Descent root = root_prices(pool, search);
+    // The root runs even when no budget is left for a second search: its bound (and its
+    // incumbents) are what an exhausted budget reports. Past it the search works on the pool
+    // with the LP's cuts as rows: the same columns and packings, tighter bounds.
+    lp = solve_lp_relaxation(pool, kRootLp);
+    const ColumnPool& rows = lp->solved ? lp->pool : pool;
+    priced.emplace(rows, deadline);
+    priced->continue_from(search);
+    last = &*priced;
+    Descent root = root_prices(rows, *lp, *priced);
     bound = root.bound;
     if (limit > kPlainBudget) {
-      search.set_root_prices(std::move(root.prices));
-      search.enable_repricing();
-      done = search.run(limit);
-      bound = std::min(bound, search.open_bound());
+      priced->set_root_prices(std::move(root.prices));
+      priced->enable_repricing();
+      done = priced->run(limit);
+      bound = std::min(bound, priced->open_bound());
     }
-    if (!done) search.offer(improve_packing(pool, search.best_choice(), kImprovePasses, kImproveCandidates));
+    if (!done) priced->offer(improve_packing(rows, priced->best_choice(), kImprovePasses, kImproveCandidates));
   }
-  for (int c : search.best_choice()) result.chosen.push_back(pool.original[static_cast<std::size_t>(c)]);
+  for (int c : last->best_choice()) result.chosen.push_back(pool.original[static_cast<std::size_t>(c)]);
   std::sort(result.chosen.begin(), result.chosen.end());
   result.objective = packing_value(problem, result.chosen);
   result.status = done ? SolveStatus::Optimal : SolveStatus::Feasible;
   result.bound = done ? result.objective : std::max(result.objective, bound);
   if (!done && result.bound <= result.objective + kTolerance) result.status = SolveStatus::Optimal;
-  result.nodes = search.nodes();
+  result.nodes = last->nodes();
   return result;
 }
 

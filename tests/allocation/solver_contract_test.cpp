@@ -214,8 +214,9 @@ TYPED_TEST(SolverContract, MatchesBruteForceOnSmallInstances) {
 }
 
 // With the node limit at 1 on an instance whose LP relaxation is fractional (8 agents
-// fighting over 12 tasks: LP 1711.1, optimum 1688.0), optimality cannot be proven: a
-// feasible incumbent comes back.
+// fighting over 12 tasks: LP 1711.1, optimum 1688.0), a search cannot prove optimality: a
+// feasible incumbent comes back with a positive gap, unless the root alone proves it (the
+// exact solver's clique cuts close this LP to the optimum, and its LP dive finds it).
 TYPED_TEST(SolverContract, NodeLimitYieldsFeasibleIncumbent) {
   Rng rng(8);
   const WdpProblem p = clustered_problem(rng, 8, 12, 120);
@@ -223,7 +224,7 @@ TYPED_TEST(SolverContract, NodeLimitYieldsFeasibleIncumbent) {
   const SolveResult full = this->solver()->solve(p);
   EXPECT_EQ(full.status, SolveStatus::Optimal);
   EXPECT_NEAR(full.objective, 1688.045, 1e-3);
-  EXPECT_EQ(limited.status, SolveStatus::Feasible);
+  ASSERT_NE(limited.status, SolveStatus::Failed);
   EXPECT_TRUE(feasible(p, limited.chosen));
   EXPECT_GT(limited.objective, 0.0);
   EXPECT_LE(limited.objective, full.objective + 1e-9);
@@ -231,7 +232,12 @@ TYPED_TEST(SolverContract, NodeLimitYieldsFeasibleIncumbent) {
   // The bound is proven: at least the optimum; the gap is (bound - objective) / bound.
   EXPECT_GE(limited.bound, full.objective - 1e-6);
   EXPECT_NEAR(relative_gap(limited), (limited.bound - limited.objective) / limited.bound, 1e-12);
-  EXPECT_GT(relative_gap(limited), 0.0);
+  if (limited.status == SolveStatus::Feasible) {
+    EXPECT_GT(relative_gap(limited), 0.0);
+  } else {
+    EXPECT_NEAR(limited.objective, full.objective, 1e-6);
+    EXPECT_LE(relative_gap(limited), 1e-9);  // proved within the tolerance
+  }
   EXPECT_NEAR(full.bound, full.objective, 1e-9);
   EXPECT_EQ(relative_gap(full), 0.0);
 }
@@ -246,7 +252,7 @@ TYPED_TEST(SolverContract, ExhaustedBudgetReportsAValidBound) {
                                            40 + static_cast<int>(rng.below(60)));
     const SolveResult best = full->solve(p);
     ASSERT_EQ(best.status, SolveStatus::Optimal) << "instance " << i;
-    for (std::int64_t budget : {0, 1, 5, 50}) {
+    for (std::int64_t budget : {0, 1, 5, 50, 2000}) {
       const SolveResult r = this->solver(budget)->solve(p);
       ASSERT_NE(r.status, SolveStatus::Failed) << "instance " << i << " budget " << budget;
       EXPECT_TRUE(feasible(p, r.chosen)) << "instance " << i << " budget " << budget;
