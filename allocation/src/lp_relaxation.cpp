@@ -245,9 +245,8 @@ LpSolution solve_lp_relaxation(const ColumnPool& pool, const LpDef& def) {
       if (found.empty()) break;
       const double before = master.lp().objectiveValue();
       cuts.insert(cuts.end(), found.begin(), found.end());
-      ColumnPool rows = with_rows(pool, cuts);
       master.add_rows(found);
-      out.pool = std::move(rows);
+      out.pool = with_rows(pool, cuts);
       master.set_rows(out.pool);
       if (!master.solve()) {
         settled = false;
