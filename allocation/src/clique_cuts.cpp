@@ -51,7 +51,8 @@ std::vector<std::vector<int>> violated_cliques(const ColumnPool& pool, const std
                    [&](int a, int b) { return x[static_cast<std::size_t>(a)] > x[static_cast<std::size_t>(b)]; });
   std::vector<std::vector<int>> by_task(static_cast<std::size_t>(pool.tasks));
   for (std::size_t c = 0; c < pool.value.size(); ++c) {
-    for (int t : pool.tasks_of(static_cast<int>(c))) by_task[static_cast<std::size_t>(t)].push_back(static_cast<int>(c));
+    for (int t : pool.tasks_of(static_cast<int>(c)))
+      by_task[static_cast<std::size_t>(t)].push_back(static_cast<int>(c));
   }
   std::set<std::vector<int>> grown, seen;
   std::vector<std::pair<double, std::vector<int>>> found;

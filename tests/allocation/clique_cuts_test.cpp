@@ -13,7 +13,9 @@ namespace {
 // Three agents, each with one bundle of two of the three tasks: every two bundles share a
 // task, so at most one is chosen (optimum 10), while the LP takes each at 1/2 (15). A fourth
 // agent's bundle of all three tasks (value 1) conflicts with all of them.
-WdpProblem triangle() { return WdpProblem{4, 3, {{0, {0, 1}, 10.0}, {1, {1, 2}, 10.0}, {2, {0, 2}, 10.0}, {3, {0, 1, 2}, 1.0}}}; }
+WdpProblem triangle() {
+  return WdpProblem{4, 3, {{0, {0, 1}, 10.0}, {1, {1, 2}, 10.0}, {2, {0, 2}, 10.0}, {3, {0, 1, 2}, 1.0}}};
+}
 
 ColumnPool pool_of(const WdpProblem& p) {
   std::vector<int> all(p.columns.size());
