@@ -16,9 +16,7 @@
 #include <CoinError.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <cstdio>
 
 namespace mrta::allocation {
 
@@ -96,11 +94,7 @@ class Master {
     const std::vector<double> p = prices();
     const std::vector<double> mu = agent_prices();
     std::vector<double> out(pool_->value.size());
-    for (std::size_t c = 0; c < out.size(); ++c) {
-      double r = pool_->value[c] - mu[static_cast<std::size_t>(pool_->agent[c])];
-      for (int t : pool_->tasks_of(static_cast<int>(c))) r -= p[static_cast<std::size_t>(t)];
-      out[c] = -r;
-    }
+    for (std::size_t c = 0; c < out.size(); ++c) out[c] = -reduced_value(static_cast<int>(c), p, mu);
     return out;
   }
   /// Adds a cut row over pool columns (those in the model get their coefficient now, the
@@ -124,6 +118,14 @@ class Master {
  private:
   int model_row(int r) const { return r < tasks_ ? r : r + pool_->agents; }
 
+  /// Value of pool column c less the prices of its rows (`p`: tasks and cuts) and its agent's.
+  double reduced_value(int c, const std::vector<double>& p, const std::vector<double>& mu) const {
+    const auto j = static_cast<std::size_t>(c);
+    double r = pool_->value[j] - mu[static_cast<std::size_t>(pool_->agent[j])];
+    for (int t : pool_->tasks_of(c)) r -= p[static_cast<std::size_t>(t)];
+    return r;
+  }
+
   std::vector<double> agent_prices() const {
     const double* dual = lp_.getRowPrice();
     std::vector<double> mu(static_cast<std::size_t>(pool_->agents));
@@ -141,8 +143,7 @@ class Master {
       best.clear();
       for (int c : pool_->by_agent[static_cast<std::size_t>(a)]) {
         if (in_[static_cast<std::size_t>(c)] >= 0) continue;
-        double r = pool_->value[static_cast<std::size_t>(c)] - mu[static_cast<std::size_t>(a)];
-        for (int t : pool_->tasks_of(c)) r -= p[static_cast<std::size_t>(t)];
+        const double r = reduced_value(c, p, mu);
         if (r > kAttractive) best.emplace_back(-r, c);
       }
       const std::size_t keep = std::min(best.size(), static_cast<std::size_t>(kJoinColumns));
