@@ -1,10 +1,10 @@
 // An interrupt ends a command promptly even in the middle of one long allocation round, not
-// only between events. data/large_team.yaml's first round (50 agents pricing 500 tasks at
-// D_T = 6) starts about 2 s in and takes about 10 s of CPU (over a minute on a loaded 2-core
-// machine before the agents shared their distance fields: a binary that polls only between
-// events took more than 60 s to stop); the signal arrives 6 s in, and the command must be
-// gone within 10 s, with exit status 128 + signal, an empty but complete runs.csv and no
-// temporary file left.
+// only between events. data/large_team_1024.yaml's first round (50 agents pricing 500 tasks at
+// D_T = 9 on the 1024 x 1024 forest, 500 distance fields of a million cells) starts about 0.6 s
+// in and takes about 6 s on an idle 2-core machine (several times that on a slower or loaded
+// one; a binary that polls only between events waits for all of it); the signal arrives 4 s
+// in, and the command must be gone within 10 s, with exit status 128 + signal, an empty but
+// complete runs.csv and no temporary file left.
 #include "cli_process.hpp"
 
 #include <gtest/gtest.h>
@@ -34,14 +34,14 @@ TEST(InterruptMidRound, EndsInsideTheFirstRound) {
 #endif
   const fs::path out = fs::temp_directory_path() / ("mrta-midround-" + std::to_string(::getpid()));
   fs::remove_all(out);
-  const std::string exe = MRTASIM_EXE, scenario = data("large_team.yaml"), dir = out.string();
+  const std::string exe = MRTASIM_EXE, scenario = data("large_team_1024.yaml"), dir = out.string();
   std::vector<std::string> args = {exe, "run", scenario, "--jobs", "1", "--quiet", "--out", dir};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t pid = 0;
   ASSERT_EQ(posix_spawn(&pid, exe.c_str(), nullptr, nullptr, argv.data(), environ), 0);
-  std::this_thread::sleep_for(std::chrono::seconds(6));
+  std::this_thread::sleep_for(std::chrono::seconds(4));
   const auto signalled = std::chrono::steady_clock::now();
   kill(pid, SIGTERM);
   int status = 0;

@@ -17,15 +17,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// 50 agents bidding on 200 tasks at D_T = 6: the first round alone takes seconds (about 4 s
-// of CPU, most of it bundle pricing: the agents share their distance fields), past the 2 s
-// after which progress shows.
+// 50 agents bidding on 200 tasks at D_T = 6 for 40 steps (8 rounds): about 3.7 s on an idle
+// 2-core machine, most of it bundle pricing, past the 2 s after which progress shows.
 std::vector<std::string> long_run_args(const fs::path& out) {
   return {MRTASIM_EXE,
           "run",
           mrta::testing::data("large_team.yaml"),
           "--set",
-          "mission.max_steps=3",
+          "mission.max_steps=40",
           "--set",
           "tasks.initial=200",
           "--no-render",
@@ -73,7 +72,7 @@ TEST(ProgressTty, RedrawnLineOnATerminal) {
   // Redrawn in place: a carriage return before the text, erase to the end of the line after.
   const std::size_t at = text.find("\rrun 0: step ");
   ASSERT_NE(at, std::string::npos) << text;
-  EXPECT_NE(text.find("/3, tasks ", at), std::string::npos) << text;
+  EXPECT_NE(text.find("/40, tasks ", at), std::string::npos) << text;
   EXPECT_NE(text.find("/200, ", at), std::string::npos) << text;
   EXPECT_NE(text.find("ETA ", at), std::string::npos) << text;
   EXPECT_NE(text.find("\033[K", at), std::string::npos) << text;

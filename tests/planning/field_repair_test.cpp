@@ -139,4 +139,24 @@ INSTANTIATE_TEST_SUITE_P(Maps, RepairOnAssetMap, ::testing::Values("map_a.png", 
                          [](const auto& info) { return info.param.substr(0, 5); });
 
 }  // namespace
+// A lazy field still growing when the map changes starts again on the new map: every read
+// afterwards equals a fresh build there, and the repair itself expands nothing.
+TEST(FieldRepair, GrowingLazyFieldStartsAgain) {
+  auto map = std::make_shared<GridMap>(40, 30);
+  GridGraph before(map);
+  FieldScratch scratch;
+  DistanceField field(before, {5, 5}, DistanceField::Lazy{});
+  EXPECT_EQ(field.read(before, before.index({7, 5})).moves, (MoveCount{2, 0}));
+  ASSERT_FALSE(field.is_complete());
+  auto walled = std::make_shared<GridMap>(*map);
+  const std::vector<Cell> wall = paint(*walled, 6, 0, 6, 20, true);
+  GridGraph after(walled);
+  EXPECT_EQ(field.repair(before, after, wall, scratch), 0u);
+  const DistanceField fresh(after, {5, 5}, scratch);
+  EXPECT_EQ(field.read(after, after.index({7, 5})).moves, fresh.moves(after.index({7, 5})));
+  // Round the wall's foot at y = 21 with no diagonal past its end: 16 + 2 + 16 straight moves.
+  EXPECT_EQ(field.read(after, after.index({7, 5})).moves, (MoveCount{34, 0}));
+  for (std::uint32_t i = 0; i < after.size(); ++i) ASSERT_EQ(field.read(after, i).moves, fresh.moves(i)) << i;
+}
+
 }  // namespace mrta::planning

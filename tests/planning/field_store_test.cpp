@@ -31,17 +31,21 @@ std::vector<Cell> goals_of(const std::vector<Query>& qs) {
   return goals;
 }
 
-// Every label, the expanded count and the storage of two fields of one map.
+// Every label, the expanded count and the storage of two fields of one map (`got` grown to
+// its end first).
 void expect_same_field(const DistanceField& got, const DistanceField& want, const GridMap& map) {
   ASSERT_EQ(got.goal(), want.goal());
+  got.complete(GridGraph(std::make_shared<const GridMap>(map)));
   EXPECT_EQ(got.expanded(), want.expanded());
   EXPECT_EQ(got.memory_bytes(), want.memory_bytes());
   for (std::uint32_t i = 0; i < map.size(); ++i) ASSERT_EQ(got.moves(i), want.moves(i)) << "cell " << i;
 }
 
 // Six threads ask for the same eight goals at once, pairs of threads in the same order (so two
-// threads want the same goal at the same moment) and the pairs rotated against each other:
-// each goal is built once, all six get the same field, and it equals a private build.
+// threads want the same goal at the same moment) and the pairs rotated against each other, and
+// read cells of each, so that they grow the shared lazy fields at the same time: each goal is
+// made once, all six get the same field, every read equals a whole build's label, and the
+// grown field equals a whole build.
 TEST(FieldStore, ConcurrentGetOrBuildBuildsEachGoalOnce) {
   const auto map = map_a();
   const std::vector<Cell> goals = goals_of(queries(*map, 8, 200, 17));
@@ -49,16 +53,20 @@ TEST(FieldStore, ConcurrentGetOrBuildBuildsEachGoalOnce) {
   FieldStore store(map);
   constexpr int kThreads = 6;
   std::vector<std::vector<std::shared_ptr<const DistanceField>>> got(kThreads);
+  std::vector<std::vector<std::vector<std::optional<MoveCount>>>> read(kThreads);
+  const GridGraph& shared = *store.graph();
   std::latch start(kThreads);
   std::vector<std::thread> threads;
   for (int t = 0; t < kThreads; ++t)
     threads.emplace_back([&, t] {
-      FieldScratch scratch;
       got[t].resize(goals.size());
+      read[t].resize(goals.size());
       start.arrive_and_wait();
       for (std::size_t k = 0; k < goals.size(); ++k) {
         const std::size_t g = (k + static_cast<std::size_t>(t / 2) * 3) % goals.size();
-        got[t][g] = store.get(goals[g], scratch);
+        got[t][g] = store.get(goals[g]);
+        for (std::uint32_t i = static_cast<std::uint32_t>(t); i < shared.size(); i += 61)
+          read[t][g].push_back(got[t][g]->read(shared, i).moves);
       }
     });
   for (std::thread& t : threads) t.join();
@@ -69,7 +77,11 @@ TEST(FieldStore, ConcurrentGetOrBuildBuildsEachGoalOnce) {
   FieldScratch scratch;
   for (std::size_t g = 0; g < goals.size(); ++g) {
     for (int t = 1; t < kThreads; ++t) ASSERT_EQ(got[t][g], got[0][g]) << "goal " << g;
-    expect_same_field(*got[0][g], DistanceField(graph, goals[g], scratch), *map);
+    const DistanceField whole(graph, goals[g], scratch);
+    for (int t = 0; t < kThreads; ++t)
+      for (std::size_t k = 0; k < read[t][g].size(); ++k)
+        ASSERT_EQ(read[t][g][k], whole.moves(static_cast<std::uint32_t>(t + 61 * k))) << "goal " << g;
+    expect_same_field(*got[0][g], whole, *map);
   }
 }
 
@@ -79,9 +91,8 @@ TEST(FieldStore, FieldIsFreedWithItsLastHolder) {
   const auto map = testing::forest(60, 50, 40, 3);
   const std::vector<Cell> cells = testing::free_cells(*map);
   FieldStore store(map);
-  FieldScratch scratch;
-  auto first = store.get(cells[10], scratch);
-  auto second = store.get(cells[10], scratch);
+  auto first = store.get(cells[10]);
+  auto second = store.get(cells[10]);
   EXPECT_EQ(first, second);
   EXPECT_EQ(store.builds(), 1u);
   EXPECT_EQ(store.hits(), 1u);
@@ -91,20 +102,19 @@ TEST(FieldStore, FieldIsFreedWithItsLastHolder) {
   second.reset();
   EXPECT_TRUE(watch.expired());
   EXPECT_EQ(store.live(), 0u);
-  const auto again = store.get(cells[10], scratch);
+  const auto again = store.get(cells[10]);
   EXPECT_EQ(store.builds(), 2u);
-  for (std::size_t k = 0; k < 300; ++k) store.get(cells[(k * 7) % cells.size()], scratch);
+  for (std::size_t k = 0; k < 300; ++k) store.get(cells[(k * 7) % cells.size()]);
   EXPECT_EQ(store.live(), 1u);  // only `again`
   EXPECT_LE(store.slots(), 64u);
-  EXPECT_EQ(store.get(cells[10], scratch), again);
+  EXPECT_EQ(store.get(cells[10]), again);
 }
 
 TEST(FieldStore, RejectsBadInput) {
   const auto map = testing::grid({"...", "...", "..."});
   EXPECT_THROW(FieldStore(nullptr), std::invalid_argument);
   FieldStore store(map);
-  FieldScratch scratch;
-  EXPECT_THROW(store.get({3, 0}, scratch), std::out_of_range);
+  EXPECT_THROW(store.get({3, 0}), std::out_of_range);
   // A store of an equal map that is another instance is refused: a store serves one map.
   const auto copy = std::make_shared<const GridMap>(*map);
   EXPECT_THROW(FieldTravelCost(copy, 0, std::make_shared<FieldStore>(map)), std::invalid_argument);

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 
 namespace mrta::planning {
@@ -124,6 +125,88 @@ TEST(DistanceField, EqualsReferenceOnEveryCell) {
   }
 }
 
+// A lazy field read cell by cell in random order, on a cave map with sealed pockets, answers
+// every cell as a whole build does. Each read charges the cells of every cost bucket below the
+// cell's (the whole component when the cell is unreached), whatever was read before, and a read
+// near the goal grows only part of the field.
+TEST(DistanceField, LazyReadsEqualTheWholeBuild) {
+  const auto map = testing::cave(48, 40, 7);
+  const GridGraph graph(map);
+  FieldScratch scratch;
+  const std::vector<Cell> cells = testing::free_cells(*map);
+  Rng rng(21);
+  for (int trial = 0; trial < 6; ++trial) {
+    const Cell goal = cells[rng.below(cells.size())];
+    const DistanceField whole(graph, goal, scratch);
+    // Cells of the whole field by the integer part of their cost.
+    std::vector<std::uint64_t> below(2, 0);
+    for (std::uint32_t i = 0; i < graph.size(); ++i) {
+      if (const auto m = whole.moves(i)) {
+        const auto b = static_cast<std::size_t>(std::floor(m->cost()));
+        if (below.size() < b + 2) below.resize(b + 2, 0);
+        ++below[b + 1];
+      }
+    }
+    for (std::size_t b = 1; b < below.size(); ++b) below[b] += below[b - 1];
+    const DistanceField lazy(graph, goal, DistanceField::Lazy{});
+    EXPECT_FALSE(lazy.is_complete());
+    EXPECT_THROW(lazy.moves(graph.index(goal)), std::logic_error);
+    EXPECT_EQ(lazy.read(graph, graph.index(goal)).moves, (MoveCount{0, 0}));
+    EXPECT_EQ(lazy.read(graph, graph.index(goal)).expanded, 0u);
+    EXPECT_LT(lazy.expanded(), whole.expanded());
+    std::vector<std::uint32_t> order(graph.size());
+    for (std::uint32_t i = 0; i < graph.size(); ++i) order[i] = i;
+    for (std::size_t k = order.size(); k > 1; --k) std::swap(order[k - 1], order[rng.below(k)]);
+    for (const std::uint32_t i : order) {
+      const DistanceField::Reading r = lazy.read(graph, i);
+      ASSERT_EQ(r.moves, whole.moves(i)) << "goal " << goal.x << "," << goal.y << " cell " << i;
+      const std::uint64_t want =
+          r.moves ? below[static_cast<std::size_t>(std::floor(r.moves->cost()))] : whole.expanded();
+      ASSERT_EQ(r.expanded, want) << "cell " << i;
+    }
+    EXPECT_TRUE(lazy.is_complete());
+    EXPECT_EQ(lazy.expanded(), whole.expanded());
+    EXPECT_EQ(lazy.memory_bytes(), whole.memory_bytes());
+  }
+}
+
+// Descending a lazy field grows it only as far as the start and walks the whole build's path.
+TEST(DistanceField, LazyDescendEqualsTheWholeBuild) {
+  const auto map = testing::forest(120, 90, 160, 4);
+  const GridGraph graph(map);
+  FieldScratch scratch;
+  const std::vector<Cell> cells = testing::free_cells(*map);
+  const Cell goal = cells[cells.size() / 2];
+  const DistanceField whole(graph, goal, scratch);
+  const DistanceField lazy(graph, goal, DistanceField::Lazy{});
+  const Cell near{goal.x + 3, goal.y + 2};
+  ASSERT_TRUE(map->free(near));
+  EXPECT_EQ(lazy.descend(graph, near), whole.descend(graph, near));
+  EXPECT_LT(lazy.expanded(), whole.expanded() / 10);
+  for (std::size_t k = 0; k < cells.size(); k += 97)
+    EXPECT_EQ(lazy.descend(graph, cells[k]), whole.descend(graph, cells[k]));
+}
+
+// A lazy field whose far end needs more than 16 bits widens when a read gets there, and the
+// planner holding it charges the wider storage to its memory.
+TEST(DistanceField, LazyFieldWidensWhenReadFar) {
+  const auto map = std::make_shared<GridMap>(70000, 1);
+  const GridGraph graph(map);
+  const DistanceField lazy(graph, {0, 0}, DistanceField::Lazy{});
+  EXPECT_EQ(lazy.read(graph, graph.index({3, 0})).moves, (MoveCount{3, 0}));
+  EXPECT_EQ(lazy.memory_bytes(), 4u * 70000u);
+  EXPECT_EQ(lazy.read(graph, graph.index({69999, 0})).moves, (MoveCount{69999, 0}));
+  EXPECT_EQ(lazy.memory_bytes(), 8u * 70000u);
+  EXPECT_EQ(lazy.read(graph, graph.index({3, 0})).expanded, 3u);
+  FieldTravelCost planner(map);
+  EXPECT_EQ(planner.cost({10, 0}, {0, 0}).cost, 10.0);
+  EXPECT_EQ(planner.memory_bytes(), 4u * 70000u);
+  EXPECT_EQ(planner.cost({69000, 0}, {0, 0}).cost, 69000.0);
+  EXPECT_EQ(planner.memory_bytes(), 8u * 70000u);
+  EXPECT_EQ(planner.peak_memory_bytes(), 8u * 70000u);
+  EXPECT_EQ(planner.stats().expanded_cells, 69000u);
+}
+
 // Field backend: the first query to a goal builds one field; other starts reuse it; release
 // drops it, and the next query builds it again.
 TEST(FieldTravelCost, CachesOneFieldPerGoal) {
@@ -132,11 +215,14 @@ TEST(FieldTravelCost, CachesOneFieldPerGoal) {
   EXPECT_FALSE(planner.cached({0, 0}, {5, 2}));
   EXPECT_EQ(planner.cost({0, 0}, {5, 2}).cost, octile_cost(5, 1));  // a row-1 rock pair allows one diagonal
   EXPECT_EQ(planner.stats().searches, 1u);
-  EXPECT_EQ(planner.stats().expanded_cells, 16u);
+  // The field grows lazily: (0,0) is 5 + sqrt(2) from the goal, so the read needed the cells
+  // of cost below 6: the 15 free cells but (0,0) itself.
+  EXPECT_EQ(planner.stats().expanded_cells, 15u);
   EXPECT_TRUE(planner.cached({0, 2}, {5, 2}));
   EXPECT_FALSE(planner.cached({5, 2}, {0, 0}));
   EXPECT_EQ(planner.plan({0, 2}, {5, 2}).cost, 5.0);
   EXPECT_EQ(planner.stats().searches, 1u);
+  EXPECT_EQ(planner.stats().expanded_cells, 15u);  // cost 5: no bucket beyond those read
   EXPECT_EQ(planner.field_count(), 1u);
   EXPECT_EQ(planner.memory_bytes(), 4u * 18u);
   planner.release({5, 2});

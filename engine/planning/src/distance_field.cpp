@@ -4,6 +4,7 @@
 #include <bit>
 #include <functional>
 #include <queue>
+#include <stdexcept>
 #include <utility>
 
 namespace mrta::planning {
@@ -60,13 +61,14 @@ Offsets offsets_of(const GridGraph& graph) {
 
 // Relaxes the moves out of settled cell i; false when a count would overflow the codec.
 template <class C, class Word>
-bool expand(const GridGraph& graph, const Offsets& offsets, std::uint32_t i, Word* labels, FieldScratch& s) {
+bool expand(const GridGraph& graph, const Offsets& offsets, std::uint32_t i, Word* labels,
+            std::vector<std::uint32_t> (&ring)[3]) {
   const Word w = labels[i];
   if (!C::room(w)) return false;
   const Word via[2] = {w + C::kOrthogonal, w + C::kDiagonal};
   const decltype(C::key(w)) key[2] = {C::key(via[0]), C::key(via[1])};
   const std::uint64_t bucket[2] = {C::bucket(key[0]), C::bucket(key[1])};
-  std::vector<std::uint32_t>* into[2] = {&s.buckets[bucket[0] % 3], &s.buckets[bucket[1] % 3]};
+  std::vector<std::uint32_t>* into[2] = {&ring[bucket[0] % 3], &ring[bucket[1] % 3]};
   auto relax = [&](int d) {
     const int kind = d >> 2;  // 0 orthogonal, 1 diagonal
     const auto n = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(i) + offsets[d]);
@@ -92,29 +94,57 @@ bool expand(const GridGraph& graph, const Offsets& offsets, std::uint32_t i, Wor
 // (cost + sqrt(2) < k + 3), so three buckets in a ring suffice and cells within one bucket
 // cannot improve each other (no order inside a bucket). Keys order labels exactly, so the optimum found is the unique
 // optimal pair of counts and its cost has the bits of octile_cost(). Stale queue entries are skipped when popped.
-// Returns the cells expanded, or nothing when a count overflowed the codec.
+//
+// The search grows a bucket at a time from where it stopped (`next`, the ring, the labels):
+// once every bucket below k is expanded, the labels in bucket k are final, since no later
+// expansion reaches below k + 1. It stops before bucket `next` when the label of `until` is
+// final (kEverything: never), or when the ring is empty: then `complete` is set. done[k] counts
+// the cells expanded in buckets below k; the expansion order, and so done, is the same however
+// the growth is cut. Returns false when a count overflowed the codec.
+constexpr std::uint32_t kEverything = ~std::uint32_t{0};
+
 template <class C, class Word>
-std::optional<std::uint64_t> search(const GridGraph& graph, std::uint32_t goal, std::vector<Word>& labels,
-                                    FieldScratch& s) {
-  labels.assign(graph.size(), C::kUnreached);
-  for (auto& bucket : s.buckets) bucket.clear();
-  labels[goal] = 0;
-  s.buckets[0].push_back(goal);
+struct Growth {
+  std::vector<Word>& labels;
+  std::vector<std::uint32_t> (&ring)[3];
+  std::uint64_t& next;
+  std::vector<std::uint64_t>& done;
+  std::uint64_t& expanded;
+};
+
+template <class C, class Word>
+void seed(const GridGraph& graph, std::uint32_t goal, Growth<C, Word> g) {
+  g.labels.assign(graph.size(), C::kUnreached);
+  for (auto& bucket : g.ring) bucket.clear();
+  g.labels[goal] = 0;
+  g.ring[0].push_back(goal);
+  g.next = 0;
+  g.done.assign(1, 0);
+  g.expanded = 0;
+}
+
+template <class C, class Word>
+bool grow_labels(const GridGraph& graph, Growth<C, Word> g, std::uint32_t until, bool& complete) {
   const Offsets offsets = offsets_of(graph);
-  Word* const data = labels.data();
-  std::uint64_t expanded = 0;
-  for (std::uint64_t k = 0; !(s.buckets[0].empty() && s.buckets[1].empty() && s.buckets[2].empty()); ++k) {
-    std::vector<std::uint32_t>& bucket = s.buckets[k % 3];
+  Word* const data = g.labels.data();
+  for (;;) {
+    if (g.ring[0].empty() && g.ring[1].empty() && g.ring[2].empty()) {
+      complete = true;
+      return true;
+    }
+    if (until != kEverything && C::bucket(C::key(data[until])) <= g.next) return true;
+    std::vector<std::uint32_t>& bucket = g.ring[g.next % 3];
     // Index loop: expand() never appends to bucket k, but the loop stays valid if it did.
     for (std::size_t j = 0; j < bucket.size(); ++j) {
       const std::uint32_t i = bucket[j];
-      if (C::bucket(C::key(data[i])) != k) continue;  // settled earlier in a lower bucket
-      if (!expand<C>(graph, offsets, i, data, s)) return std::nullopt;
-      ++expanded;
+      if (C::bucket(C::key(data[i])) != g.next) continue;  // settled earlier in a lower bucket
+      if (!expand<C>(graph, offsets, i, data, g.ring)) return false;
+      ++g.expanded;
     }
     bucket.clear();
+    ++g.next;
+    g.done.push_back(g.expanded);
   }
-  return expanded;
 }
 
 // The dynamic Dijkstra repair of a field (docs/method.md, "Field repair"). Labels are exact
@@ -237,28 +267,92 @@ DistanceField::DistanceField(const GridGraph& graph, Cell goal, FieldScratch& sc
   build(graph, scratch);
 }
 
-void DistanceField::build(const GridGraph& graph, FieldScratch& scratch) {
+DistanceField::DistanceField(const GridGraph& graph, Cell goal, Lazy) : goal_(goal) { start(graph); }
+
+DistanceField::DistanceField(const DistanceField& other) : goal_(other.goal_) {
+  const std::lock_guard lock(other.mutex_);
+  complete_.store(other.complete_.load());
+  bytes_.store(other.bytes_.load());
+  charges_ = other.charges_;
+  expanded_ = other.expanded_;
+  next_ = other.next_;
+  done_ = other.done_;
+  for (int k = 0; k < 3; ++k) frontier_[k] = other.frontier_[k];
+  narrow_ = other.narrow_;
+  wide_ = other.wide_;
+}
+
+void DistanceField::start(const GridGraph& graph) {
   std::vector<std::uint32_t>().swap(narrow_);
   std::vector<std::uint64_t>().swap(wide_);
-  expanded_ = 0;
+  for (auto& bucket : frontier_) std::vector<std::uint32_t>().swap(bucket);
+  charges_ = true;
   if (graph.map().blocked(goal_)) {
     narrow_.assign(graph.size(), Narrow::kUnreached);
-    return;
+    expanded_ = 0;
+    next_ = 0;
+    done_.assign(1, 0);
+    complete_.store(true, std::memory_order_release);
+  } else {
+    seed(graph, graph.index(goal_), Growth<Narrow, std::uint32_t>{narrow_, frontier_, next_, done_, expanded_});
+    complete_.store(false, std::memory_order_release);
   }
-  const std::uint32_t g = graph.index(goal_);
-  if (const auto expanded = search<Narrow>(graph, g, narrow_, scratch)) {
-    expanded_ = *expanded;
-    return;
+  bytes_.store(narrow_.capacity() * sizeof(std::uint32_t), std::memory_order_release);
+}
+
+// Grows in the 16-bit codec; on an overflow starts again in the 64-bit one (the same buckets,
+// so the same order and counts) and grows that as far.
+void DistanceField::grow(const GridGraph& graph, std::uint32_t until) const {
+  if (complete_.load(std::memory_order_relaxed)) return;
+  bool complete = false;
+  if (wide_.empty()) {
+    if (grow_labels(graph, Growth<Narrow, std::uint32_t>{narrow_, frontier_, next_, done_, expanded_}, until,
+                    complete)) {
+      if (complete) finish();
+      return;
+    }
+    std::vector<std::uint32_t>().swap(narrow_);  // release the 16-bit attempt
+    seed(graph, graph.index(goal_), Growth<Wide, std::uint64_t>{wide_, frontier_, next_, done_, expanded_});
+    bytes_.store(wide_.capacity() * sizeof(std::uint64_t), std::memory_order_release);
   }
-  std::vector<std::uint32_t>().swap(narrow_);  // release the 16-bit attempt
-  expanded_ = search<Wide>(graph, g, wide_, scratch).value_or(0);
+  // The 64-bit counts cannot overflow on any map that fits in memory.
+  grow_labels(graph, Growth<Wide, std::uint64_t>{wide_, frontier_, next_, done_, expanded_}, until, complete);
+  if (complete) finish();
+}
+
+void DistanceField::finish() const {
+  for (auto& bucket : frontier_) std::vector<std::uint32_t>().swap(bucket);
+  complete_.store(true, std::memory_order_release);
+}
+
+void DistanceField::build(const GridGraph& graph, FieldScratch& scratch) {
+  start(graph);
+  // The scratch's buckets keep their capacity between builds.
+  for (int k = 0; k < 3; ++k) std::swap(frontier_[k], scratch.buckets[k]);
+  if (!is_complete()) {
+    frontier_[0].clear();
+    frontier_[1].clear();
+    frontier_[2].clear();
+    frontier_[0].push_back(graph.index(goal_));
+    grow(graph, kEverything);
+  }
+  for (int k = 0; k < 3; ++k) {
+    frontier_[k].clear();
+    std::swap(frontier_[k], scratch.buckets[k]);
+  }
 }
 
 std::uint64_t DistanceField::repair(const GridGraph& before, const GridGraph& after, const std::vector<Cell>& changed,
                                     FieldScratch& scratch) {
+  if (!is_complete()) {  // a lazy field still growing: cheaper to grow again on the new map
+    start(after);
+    return 0;
+  }
+  charges_ = false;  // what the labels cost from here on is the return value
   const bool was_blocked = before.map().blocked(goal_);
   if (after.map().blocked(goal_)) {
     if (!was_blocked) build(after, scratch);  // every label unreached
+    charges_ = false;
     return 0;
   }
   // The repair's heap costs more per cell than a build's bucket queue: past a third of the
@@ -268,27 +362,72 @@ std::uint64_t DistanceField::repair(const GridGraph& before, const GridGraph& af
   if (!was_blocked)
     expanded = wide_.empty() ? repair_labels<Narrow>(before, after, changed, narrow_, scratch, max_forgotten)
                              : repair_labels<Wide>(before, after, changed, wide_, scratch, max_forgotten);
-  if (expanded) return *expanded;
+  if (expanded) {
+    bytes_.store(memory_size(), std::memory_order_release);
+    return *expanded;
+  }
   build(after, scratch);
+  charges_ = false;
   return expanded_;
 }
 
-std::optional<MoveCount> DistanceField::moves(std::uint32_t i) const {
+DistanceField::Reading DistanceField::label(std::uint32_t i) const {
+  Reading r;
+  std::uint64_t bucket = 0;
   if (!wide_.empty()) {
-    if (wide_[i] == Wide::kUnreached) return std::nullopt;
-    return Wide::decode(wide_[i]);
+    if (wide_[i] != Wide::kUnreached) {
+      r.moves = Wide::decode(wide_[i]);
+      bucket = Wide::bucket(Wide::key(wide_[i]));
+    }
+  } else if (narrow_[i] != Narrow::kUnreached) {
+    r.moves = Narrow::decode(narrow_[i]);
+    bucket = Narrow::bucket(Narrow::key(narrow_[i]));
   }
-  if (narrow_[i] == Narrow::kUnreached) return std::nullopt;
-  return Narrow::decode(narrow_[i]);
+  if (charges_) r.expanded = r.moves ? done_[static_cast<std::size_t>(bucket)] : expanded_;
+  return r;
+}
+
+DistanceField::Reading DistanceField::read(const GridGraph& graph, std::uint32_t i) const {
+  if (is_complete()) return label(i);
+  const std::lock_guard lock(mutex_);
+  grow(graph, i);
+  return label(i);
+}
+
+std::optional<MoveCount> DistanceField::moves(std::uint32_t i) const {
+  if (!is_complete()) throw std::logic_error("DistanceField::moves: the field is still growing (use read)");
+  return label(i).moves;
+}
+
+void DistanceField::complete(const GridGraph& graph) const {
+  if (is_complete()) return;
+  const std::lock_guard lock(mutex_);
+  grow(graph, kEverything);
+}
+
+std::uint64_t DistanceField::expanded() const {
+  if (is_complete()) return expanded_;
+  const std::lock_guard lock(mutex_);
+  return expanded_;
+}
+
+std::vector<Cell> DistanceField::descend(const GridGraph& graph, Cell from) const {
+  if (graph.map().blocked(from)) return {};
+  if (is_complete()) return walk_down(graph, from);
+  const std::lock_guard lock(mutex_);
+  grow(graph, graph.index(from));
+  // Below a final label every label on an optimal path is final too (it is smaller), and a
+  // label not yet final is never exactly one move below a final one: the walk is that of the
+  // whole field.
+  return walk_down(graph, from);
 }
 
 // Each step goes to a neighbour whose label is exactly one move less; one exists for every
 // reached cell but the goal, because its label came from such a neighbour.
-std::vector<Cell> DistanceField::descend(const GridGraph& graph, Cell from) const {
+std::vector<Cell> DistanceField::walk_down(const GridGraph& graph, Cell from) const {
   std::vector<Cell> path;
-  if (graph.map().blocked(from)) return path;
   std::uint32_t i = graph.index(from);
-  std::optional<MoveCount> m = moves(i);
+  std::optional<MoveCount> m = label(i).moves;
   if (!m) return path;
   path.reserve(m->orthogonal + m->diagonal + 1);
   path.push_back(from);
@@ -299,7 +438,7 @@ std::vector<Cell> DistanceField::descend(const GridGraph& graph, Cell from) cons
       MoveCount want = *m;
       --(GridGraph::diagonal(d) ? want.diagonal : want.orthogonal);
       const auto n = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(i) + graph.offset(d));
-      if (moves(n) == want) {
+      if (label(n).moves == want) {
         i = n;
         m = want;
         stepped = true;
@@ -311,7 +450,7 @@ std::vector<Cell> DistanceField::descend(const GridGraph& graph, Cell from) cons
   return path;
 }
 
-std::size_t DistanceField::memory_bytes() const {
+std::size_t DistanceField::memory_size() const {
   return narrow_.capacity() * sizeof(std::uint32_t) + wide_.capacity() * sizeof(std::uint64_t);
 }
 

@@ -10,7 +10,7 @@ FieldStore::FieldStore(std::shared_ptr<const GridMap> map) : map_(std::move(map)
   graph_ = std::make_shared<const GridGraph>(map_);
 }
 
-std::shared_ptr<const DistanceField> FieldStore::get(Cell goal, FieldScratch& scratch) {
+std::shared_ptr<const DistanceField> FieldStore::get(Cell goal) {
   if (!map_->in_bounds(goal)) throw std::out_of_range("FieldStore::get: goal off the map");
   std::shared_ptr<Slot> slot;
   {
@@ -25,7 +25,7 @@ std::shared_ptr<const DistanceField> FieldStore::get(Cell goal, FieldScratch& sc
     hits_.fetch_add(1, std::memory_order_relaxed);
     return live;
   }
-  auto built = std::make_shared<const DistanceField>(*graph_, goal, scratch);
+  auto built = std::make_shared<const DistanceField>(*graph_, goal, DistanceField::Lazy{});
   slot->field = built;
   builds_.fetch_add(1, std::memory_order_relaxed);
   return built;

@@ -35,12 +35,27 @@ auto counted(AStarTravelCost& astar, PlannerStats& stats, const Query& query) {
 
 }  // namespace
 
+DistanceField::Reading FieldTravelCost::read(Cached& c, Cell from) {
+  const DistanceField::Reading r = c.field->read(*graph_, graph_->index(from));
+  if (r.expanded > c.charged) {
+    stats_.expanded_cells += r.expanded - c.charged;
+    c.charged = r.expanded;
+  }
+  // A field widens its storage in the rare case that a count outgrows 16 bits.
+  if (const std::size_t bytes = c.field->memory_bytes(); bytes != c.bytes && &c != &transient_) {
+    bytes_ = bytes_ - c.bytes + bytes;
+    c.bytes = bytes;
+    peak_bytes_ = std::max(peak_bytes_, bytes_);
+  }
+  return r;
+}
+
 CostResult FieldTravelCost::cost(Cell from, Cell to) {
   ++stats_.queries;
   if (const auto status = graph_->trivial(from, to)) return CostResult{*status, 0.0};
-  const DistanceField* f = field(to);
-  if (f == nullptr) return counted(astar(), stats_, [&](AStarTravelCost& a) { return a.cost(from, to); });
-  const std::optional<MoveCount> m = f->moves(graph_->index(from));
+  Cached* c = field(to);
+  if (c == nullptr) return counted(astar(), stats_, [&](AStarTravelCost& a) { return a.cost(from, to); });
+  const std::optional<MoveCount> m = read(*c, from).moves;
   if (!m) return CostResult{PlanStatus::Unreachable, 0.0};  // not hit: same component
   return CostResult{PlanStatus::Exact, m->cost()};
 }
@@ -48,11 +63,11 @@ CostResult FieldTravelCost::cost(Cell from, Cell to) {
 PlanResult FieldTravelCost::plan(Cell from, Cell to) {
   ++stats_.queries;
   if (const auto status = graph_->trivial(from, to)) return trivial_plan(*status, from);
-  const DistanceField* f = field(to);
-  if (f == nullptr) return counted(astar(), stats_, [&](AStarTravelCost& a) { return a.plan(from, to); });
-  const std::optional<MoveCount> m = f->moves(graph_->index(from));
+  Cached* c = field(to);
+  if (c == nullptr) return counted(astar(), stats_, [&](AStarTravelCost& a) { return a.plan(from, to); });
+  const std::optional<MoveCount> m = read(*c, from).moves;
   if (!m) return PlanResult{PlanStatus::Unreachable, 0.0, {}};
-  return PlanResult{PlanStatus::Exact, m->cost(), f->descend(*graph_, from)};
+  return PlanResult{PlanStatus::Exact, m->cost(), c->field->descend(*graph_, from)};
 }
 
 bool FieldTravelCost::cached(Cell from, Cell to) const {
@@ -63,7 +78,7 @@ void FieldTravelCost::release(Cell goal) {
   if (!graph_->map().in_bounds(goal)) return;
   const auto it = fields_.find(graph_->index(goal));
   if (it == fields_.end()) return;
-  bytes_ -= it->second.field->memory_bytes();
+  bytes_ -= it->second.bytes;
   uses_.erase(it->second.use);
   fields_.erase(it);
 }
@@ -72,7 +87,7 @@ void FieldTravelCost::release(Cell goal) {
 // theirs; the copy's labels, expanded count and storage equal the original's, so the repair
 // and its counters are those of the field the planner would have built itself.
 void FieldTravelCost::update_map(const MapUpdate& update) {
-  transient_.reset();
+  transient_ = Cached{};
   store_.reset();
   auto after = std::make_shared<const GridGraph>(update.map);
   bytes_ = 0;
@@ -83,7 +98,9 @@ void FieldTravelCost::update_map(const MapUpdate& update) {
     }
     stats_.expanded_cells += c.own->repair(*graph_, *after, update.changed, scratch_);
     ++stats_.repairs;
-    bytes_ += c.own->memory_bytes();  // a repair may widen a field's storage
+    c.charged = 0;                    // a field that starts again charges its reads afresh
+    c.bytes = c.own->memory_bytes();  // a repair may widen a field's storage
+    bytes_ += c.bytes;
   }
   graph_ = std::move(after);
   map_ = update.map;
@@ -92,43 +109,42 @@ void FieldTravelCost::update_map(const MapUpdate& update) {
   peak_bytes_ = std::max(peak_bytes_, bytes_);
 }
 
-// The field of `goal`, charged as a build whether it was built here or taken from the store.
-const DistanceField* FieldTravelCost::field(Cell goal) {
-  transient_.reset();
+// The field of `goal`, counted as a search whether it was made here or taken from the store.
+FieldTravelCost::Cached* FieldTravelCost::field(Cell goal) {
+  transient_ = Cached{};
   const std::uint32_t key = graph_->index(goal);
   if (const auto it = fields_.find(key); it != fields_.end()) {
     uses_.splice(uses_.begin(), uses_, it->second.use);
-    return it->second.field.get();
+    return &it->second;
   }
   if (!fields_fit_) return nullptr;
   std::shared_ptr<DistanceField> own;
   std::shared_ptr<const DistanceField> f = build(goal, own);
   ++stats_.searches;
-  stats_.expanded_cells += f->expanded();
   const std::size_t bytes = f->memory_bytes();
   if (budget_ > 0 && bytes > budget_) {
     fields_fit_ = false;  // fields of this map do not fit: this query reads it once, then A*
-    transient_ = std::move(f);
-    return transient_.get();
+    transient_ = Cached{std::move(f), std::move(own), {}, bytes, 0};
+    return &transient_;
   }
   if (budget_ > 0) evict_to(budget_ - bytes);
   uses_.push_front(key);
-  const auto it = fields_.emplace(key, Cached{std::move(f), std::move(own), uses_.begin()}).first;
+  const auto it = fields_.emplace(key, Cached{std::move(f), std::move(own), uses_.begin(), bytes, 0}).first;
   bytes_ += bytes;
   peak_bytes_ = std::max(peak_bytes_, bytes_);
-  return it->second.field.get();
+  return &it->second;
 }
 
 std::shared_ptr<const DistanceField> FieldTravelCost::build(Cell goal, std::shared_ptr<DistanceField>& own) {
-  if (store_) return store_->get(goal, scratch_);
-  own = std::make_shared<DistanceField>(*graph_, goal, scratch_);
+  if (store_) return store_->get(goal);
+  own = std::make_shared<DistanceField>(*graph_, goal, DistanceField::Lazy{});
   return own;
 }
 
 void FieldTravelCost::evict_to(std::size_t bytes) {
   while (bytes_ > bytes && !uses_.empty()) {
     const auto it = fields_.find(uses_.back());
-    bytes_ -= it->second.field->memory_bytes();
+    bytes_ -= it->second.bytes;
     fields_.erase(it);
     uses_.pop_back();
     ++evictions_;

@@ -31,11 +31,11 @@ class FieldStore {
   const std::shared_ptr<const GridGraph>& graph() const { return graph_; }
 
   /// The field of `goal` (an in-bounds cell): the live one when some holder still has it,
-  /// else built now with `scratch` (the caller's, one per thread). Concurrent calls for one
-  /// goal build it once (the others wait for it); calls for other goals do not wait.
-  std::shared_ptr<const DistanceField> get(Cell goal, FieldScratch& scratch);
+  /// else a new lazy one (DistanceField::Lazy), which its holders grow as their reads need.
+  /// Concurrent calls for one goal make it once.
+  std::shared_ptr<const DistanceField> get(Cell goal);
 
-  /// Fields built since construction.
+  /// Fields made since construction.
   std::uint64_t builds() const { return builds_.load(std::memory_order_relaxed); }
   /// get() calls answered with a live field.
   std::uint64_t hits() const { return hits_.load(std::memory_order_relaxed); }
@@ -46,8 +46,8 @@ class FieldStore {
   std::size_t slots() const;
 
  private:
-  // One goal: its mutex is held while its field is built, so that a second caller waits for
-  // that build instead of repeating it.
+  // One goal: its mutex is held while its field is made, so that a second caller takes that
+  // field instead of making another.
   struct Slot {
     std::mutex mutex;
     std::weak_ptr<const DistanceField> field;
