@@ -371,19 +371,27 @@ std::uint64_t DistanceField::repair(const GridGraph& before, const GridGraph& af
   return expanded_;
 }
 
+std::optional<MoveCount> DistanceField::stored(std::uint32_t i) const {
+  if (!wide_.empty()) {
+    if (wide_[i] == Wide::kUnreached) return std::nullopt;
+    return Wide::decode(wide_[i]);
+  }
+  if (narrow_[i] == Narrow::kUnreached) return std::nullopt;
+  return Narrow::decode(narrow_[i]);
+}
+
+// Only for a final label: its bucket is at most the next one to expand, which done_ holds.
 DistanceField::Reading DistanceField::label(std::uint32_t i) const {
   Reading r;
-  std::uint64_t bucket = 0;
-  if (!wide_.empty()) {
-    if (wide_[i] != Wide::kUnreached) {
-      r.moves = Wide::decode(wide_[i]);
-      bucket = Wide::bucket(Wide::key(wide_[i]));
-    }
-  } else if (narrow_[i] != Narrow::kUnreached) {
-    r.moves = Narrow::decode(narrow_[i]);
-    bucket = Narrow::bucket(Narrow::key(narrow_[i]));
+  r.moves = stored(i);
+  if (!charges_) return r;
+  if (!r.moves) {
+    r.expanded = expanded_;
+  } else {
+    const std::uint64_t bucket =
+        wide_.empty() ? Narrow::bucket(Narrow::key(narrow_[i])) : Wide::bucket(Wide::key(wide_[i]));
+    r.expanded = done_[static_cast<std::size_t>(bucket)];
   }
-  if (charges_) r.expanded = r.moves ? done_[static_cast<std::size_t>(bucket)] : expanded_;
   return r;
 }
 
@@ -427,7 +435,7 @@ std::vector<Cell> DistanceField::descend(const GridGraph& graph, Cell from) cons
 std::vector<Cell> DistanceField::walk_down(const GridGraph& graph, Cell from) const {
   std::vector<Cell> path;
   std::uint32_t i = graph.index(from);
-  std::optional<MoveCount> m = label(i).moves;
+  std::optional<MoveCount> m = stored(i);
   if (!m) return path;
   path.reserve(m->orthogonal + m->diagonal + 1);
   path.push_back(from);
@@ -438,7 +446,7 @@ std::vector<Cell> DistanceField::walk_down(const GridGraph& graph, Cell from) co
       MoveCount want = *m;
       --(GridGraph::diagonal(d) ? want.diagonal : want.orthogonal);
       const auto n = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(i) + graph.offset(d));
-      if (label(n).moves == want) {
+      if (stored(n) == want) {  // a label not yet final is never exactly this
         i = n;
         m = want;
         stepped = true;

@@ -89,7 +89,8 @@ class DistanceField {
   void grow(const GridGraph& graph, std::uint32_t until) const;  // mutex_ held (or not yet shared)
   void finish() const;                                           // marks it complete, frees the frontier
   std::size_t memory_size() const;                               // bytes of the label storage
-  Reading label(std::uint32_t i) const;                          // the label as stored, with its charge
+  std::optional<MoveCount> stored(std::uint32_t i) const;        // the label as stored, final or not
+  Reading label(std::uint32_t i) const;                          // a final label, with its charge
   std::vector<Cell> walk_down(const GridGraph& graph, Cell from) const;
 
   Cell goal_;
