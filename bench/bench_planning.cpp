@@ -79,10 +79,9 @@ void label(benchmark::State& state, const BenchMap& b) {
 void BM_DistanceField(benchmark::State& state, const std::string& file) {
   const BenchMap& b = bench_map(file);
   const mrta::planning::GridGraph graph(b.map);
-  mrta::planning::FieldScratch scratch;
   std::uint64_t expanded = 0;
   for (auto _ : state) {
-    const mrta::planning::DistanceField field(graph, b.far, scratch);
+    const mrta::planning::DistanceField field(graph, b.far);
     expanded = field.expanded();
     benchmark::DoNotOptimize(field.moves(graph.index(b.near)));
   }
@@ -141,8 +140,7 @@ BenchChange make_change(const BenchMap& b, bool large) {
             static_cast<int>(rng.below(static_cast<std::uint64_t>(after.height()))), 8);
   } else {
     const mrta::planning::GridGraph graph(b.map);
-    mrta::planning::FieldScratch scratch;
-    const mrta::planning::DistanceField field(graph, b.far, scratch);
+    const mrta::planning::DistanceField field(graph, b.far);
     const std::vector<Cell> path = field.descend(graph, b.near);
     const Cell mid = path[path.size() / 2];
     block(mid.x - 2, mid.y - 2, 5);
@@ -158,7 +156,7 @@ void BM_FieldRepair(benchmark::State& state, const std::string& file, bool large
   const BenchChange c = make_change(b, large);
   const mrta::planning::GridGraph before(c.before), after(c.after);
   mrta::planning::FieldScratch scratch;
-  mrta::planning::DistanceField field(before, b.far, scratch);
+  mrta::planning::DistanceField field(before, b.far);
   std::uint64_t expanded = 0;
   for (auto _ : state) {
     expanded = field.repair(before, after, c.changed, scratch);
@@ -175,11 +173,10 @@ void BM_FieldRebuild(benchmark::State& state, const std::string& file, bool larg
   const BenchMap& b = bench_map(file);
   const BenchChange c = make_change(b, large);
   const mrta::planning::GridGraph before(c.before), after(c.after);
-  mrta::planning::FieldScratch scratch;
   std::uint64_t expanded = 0;
   for (auto _ : state) {
-    const mrta::planning::DistanceField on_after(after, b.far, scratch);
-    const mrta::planning::DistanceField on_before(before, b.far, scratch);
+    const mrta::planning::DistanceField on_after(after, b.far);
+    const mrta::planning::DistanceField on_before(before, b.far);
     expanded = on_after.expanded() + on_before.expanded();
     benchmark::DoNotOptimize(on_before.moves(before.index(b.near)));
   }

@@ -55,8 +55,7 @@ TEST_P(AssetMap, PathsAreLegalAndFieldMatchesReference) {
   }
   const Cell goal = cells_[rng.below(cells_.size())];
   const GridGraph graph(map_);
-  FieldScratch scratch;
-  const DistanceField built(graph, goal, scratch);
+  const DistanceField built(graph, goal);
   const auto reference = testing::reference_moves(*map_, goal);
   for (std::uint32_t i = 0; i < graph.size(); ++i) ASSERT_EQ(built.moves(i), reference[i]) << "cell " << i;
 }

@@ -36,7 +36,7 @@ TEST(FieldRepair, WallAndGapHaveKnownCosts) {
   auto map = std::make_shared<GridMap>(5, 5);
   GridGraph before(map);
   FieldScratch scratch;
-  DistanceField field(before, {0, 0}, scratch);
+  DistanceField field(before, {0, 0});
   const std::uint32_t from = before.index({2, 0});
   EXPECT_EQ(field.moves(from), (MoveCount{2, 0}));
 
@@ -59,7 +59,7 @@ TEST(FieldRepair, BuriedGoalAndItsReturn) {
   auto map = std::make_shared<GridMap>(6, 6);
   GridGraph open(map);
   FieldScratch scratch;
-  DistanceField field(open, {3, 3}, scratch);
+  DistanceField field(open, {3, 3});
   auto buried = std::make_shared<GridMap>(*map);
   const std::vector<Cell> rock = paint(*buried, 3, 3, 3, 3, true);
   GridGraph closed(buried);
@@ -86,7 +86,7 @@ TEST_P(RepairOnAssetMap, RandomChangesMatchRebuild) {
   auto graph = std::make_unique<GridGraph>(inflated);
   FieldScratch scratch;
   std::vector<DistanceField> fields;
-  for (const Cell& g : goals) fields.emplace_back(*graph, g, scratch);
+  for (const Cell& g : goals) fields.emplace_back(*graph, g);
   FieldTravelCost field_cost(inflated);
   AStarTravelCost astar_cost(inflated);
   for (const Cell& g : goals) field_cost.cost(free0[rng.below(free0.size())], g);  // cache the goals' fields
@@ -106,7 +106,7 @@ TEST_P(RepairOnAssetMap, RandomChangesMatchRebuild) {
     auto next_graph = std::make_unique<GridGraph>(next_map);
     for (DistanceField& f : fields) {
       relabelled += f.repair(*graph, *next_graph, changed, scratch);
-      const DistanceField fresh(*next_graph, f.goal(), scratch);
+      const DistanceField fresh(*next_graph, f.goal());
       for (std::uint32_t i = 0; i < next_graph->size(); ++i)
         ASSERT_EQ(f.moves(i), fresh.moves(i)) << GetParam() << " change " << change << " cell " << i;
     }
@@ -152,7 +152,7 @@ TEST(FieldRepair, GrowingLazyFieldStartsAgain) {
   const std::vector<Cell> wall = paint(*walled, 6, 0, 6, 20, true);
   GridGraph after(walled);
   EXPECT_EQ(field.repair(before, after, wall, scratch), 0u);
-  const DistanceField fresh(after, {5, 5}, scratch);
+  const DistanceField fresh(after, {5, 5});
   EXPECT_EQ(field.read(after, after.index({7, 5})).moves, fresh.moves(after.index({7, 5})));
   // Round the wall's foot at y = 21 with no diagonal past its end: 16 + 2 + 16 straight moves.
   EXPECT_EQ(field.read(after, after.index({7, 5})).moves, (MoveCount{34, 0}));

@@ -74,10 +74,9 @@ TEST(FieldStore, ConcurrentGetOrBuildBuildsEachGoalOnce) {
   EXPECT_EQ(store.hits(), goals.size() * (kThreads - 1));
   EXPECT_EQ(store.live(), goals.size());
   const GridGraph graph(map);
-  FieldScratch scratch;
   for (std::size_t g = 0; g < goals.size(); ++g) {
     for (int t = 1; t < kThreads; ++t) ASSERT_EQ(got[t][g], got[0][g]) << "goal " << g;
-    const DistanceField whole(graph, goals[g], scratch);
+    const DistanceField whole(graph, goals[g]);
     for (int t = 0; t < kThreads; ++t)
       for (std::size_t k = 0; k < read[t][g].size(); ++k)
         ASSERT_EQ(read[t][g][k], whole.moves(static_cast<std::uint32_t>(t + 61 * k))) << "goal " << g;
@@ -173,8 +172,7 @@ void expect_same_run(FieldTravelCost& got, FieldTravelCost& want, const std::vec
 
 std::size_t one_field_bytes(const std::shared_ptr<const GridMap>& map) {
   const GridGraph graph(map);
-  FieldScratch scratch;
-  return DistanceField(graph, testing::free_cells(*map).front(), scratch).memory_bytes();
+  return DistanceField(graph, testing::free_cells(*map).front()).memory_bytes();
 }
 
 // Without a budget, with one of two and a half fields (evictions) and with one below a field

@@ -67,15 +67,14 @@ TEST(GridGraph, MasksHonourCornerCutting) {
 TEST(DistanceField, HoldsExactMoveCounts) {
   const auto map = grid({"..#..", "..#..", "..#..", "..#..", "....."});
   const GridGraph graph(map);
-  FieldScratch scratch;
-  const DistanceField field(graph, {4, 0}, scratch);
+  const DistanceField field(graph, {4, 0});
   EXPECT_EQ(field.moves(graph.index({0, 0})), (MoveCount{8, 2}));
   EXPECT_EQ(field.moves(graph.index({3, 4})), (MoveCount{3, 1}));
   EXPECT_EQ(field.moves(graph.index({4, 0})), (MoveCount{0, 0}));
   EXPECT_EQ(field.moves(graph.index({2, 1})), std::nullopt);
   EXPECT_EQ(field.expanded(), 21u);  // every free cell
   EXPECT_EQ(field.memory_bytes(), 4u * 25u);
-  const DistanceField rock(graph, {2, 1}, scratch);  // a blocked goal reaches nothing
+  const DistanceField rock(graph, {2, 1});  // a blocked goal reaches nothing
   EXPECT_EQ(rock.moves(graph.index({0, 0})), std::nullopt);
   EXPECT_EQ(rock.expanded(), 0u);
 }
@@ -84,8 +83,7 @@ TEST(DistanceField, HoldsExactMoveCounts) {
 TEST(DistanceField, DescendFollowsTheField) {
   const auto map = grid({"..#..", "..#..", "..#..", "..#..", "....."});
   const GridGraph graph(map);
-  FieldScratch scratch;
-  const DistanceField field(graph, {4, 0}, scratch);
+  const DistanceField field(graph, {4, 0});
   const std::vector<Cell> path = field.descend(graph, {0, 0});
   ASSERT_EQ(path.size(), 11u);
   EXPECT_EQ(path.front(), (Cell{0, 0}));
@@ -99,8 +97,7 @@ TEST(DistanceField, DescendFollowsTheField) {
 TEST(DistanceField, WidensWhenACountOverflows16Bits) {
   const auto map = std::make_shared<GridMap>(70000, 1);
   const GridGraph graph(map);
-  FieldScratch scratch;
-  const DistanceField field(graph, {0, 0}, scratch);
+  const DistanceField field(graph, {0, 0});
   EXPECT_EQ(field.moves(graph.index({69999, 0})), (MoveCount{69999, 0}));
   EXPECT_EQ(field.moves(graph.index({3, 0})), (MoveCount{3, 0}));
   EXPECT_EQ(field.memory_bytes(), 8u * 70000u);
@@ -114,12 +111,11 @@ TEST(DistanceField, WidensWhenACountOverflows16Bits) {
 TEST(DistanceField, EqualsReferenceOnEveryCell) {
   const auto map = testing::cave(48, 40, 7);
   const GridGraph graph(map);
-  FieldScratch scratch;
   const std::vector<Cell> cells = testing::free_cells(*map);
   Rng rng(9);
   for (int s = 0; s < 3; ++s) {
     const Cell goal = cells[rng.below(cells.size())];
-    const DistanceField field(graph, goal, scratch);  // scratch reused between builds
+    const DistanceField field(graph, goal);
     const auto reference = testing::reference_moves(*map, goal);
     for (std::uint32_t i = 0; i < graph.size(); ++i) ASSERT_EQ(field.moves(i), reference[i]) << "cell " << i;
   }
@@ -132,12 +128,11 @@ TEST(DistanceField, EqualsReferenceOnEveryCell) {
 TEST(DistanceField, LazyReadsEqualTheWholeBuild) {
   const auto map = testing::cave(48, 40, 7);
   const GridGraph graph(map);
-  FieldScratch scratch;
   const std::vector<Cell> cells = testing::free_cells(*map);
   Rng rng(21);
   for (int trial = 0; trial < 6; ++trial) {
     const Cell goal = cells[rng.below(cells.size())];
-    const DistanceField whole(graph, goal, scratch);
+    const DistanceField whole(graph, goal);
     // Cells of the whole field by the integer part of their cost.
     std::vector<std::uint64_t> below(2, 0);
     for (std::uint32_t i = 0; i < graph.size(); ++i) {
@@ -174,10 +169,9 @@ TEST(DistanceField, LazyReadsEqualTheWholeBuild) {
 TEST(DistanceField, LazyDescendEqualsTheWholeBuild) {
   const auto map = testing::forest(120, 90, 160, 4);
   const GridGraph graph(map);
-  FieldScratch scratch;
   const std::vector<Cell> cells = testing::free_cells(*map);
   const Cell goal = cells[cells.size() / 2];
-  const DistanceField whole(graph, goal, scratch);
+  const DistanceField whole(graph, goal);
   const DistanceField lazy(graph, goal, DistanceField::Lazy{});
   const Cell near{goal.x + 3, goal.y + 2};
   ASSERT_TRUE(map->free(near));

@@ -263,9 +263,7 @@ std::optional<std::uint64_t> repair_labels(const GridGraph& before, const GridGr
 
 }  // namespace
 
-DistanceField::DistanceField(const GridGraph& graph, Cell goal, FieldScratch& scratch) : goal_(goal) {
-  build(graph, scratch);
-}
+DistanceField::DistanceField(const GridGraph& graph, Cell goal) : goal_(goal) { build(graph); }
 
 DistanceField::DistanceField(const GridGraph& graph, Cell goal, Lazy) : goal_(goal) { start(graph); }
 
@@ -325,21 +323,9 @@ void DistanceField::finish() const {
   complete_.store(true, std::memory_order_release);
 }
 
-void DistanceField::build(const GridGraph& graph, FieldScratch& scratch) {
+void DistanceField::build(const GridGraph& graph) {
   start(graph);
-  // The scratch's buckets keep their capacity between builds.
-  for (int k = 0; k < 3; ++k) std::swap(frontier_[k], scratch.buckets[k]);
-  if (!is_complete()) {
-    frontier_[0].clear();
-    frontier_[1].clear();
-    frontier_[2].clear();
-    frontier_[0].push_back(graph.index(goal_));
-    grow(graph, kEverything);
-  }
-  for (int k = 0; k < 3; ++k) {
-    frontier_[k].clear();
-    std::swap(frontier_[k], scratch.buckets[k]);
-  }
+  grow(graph, kEverything);
 }
 
 std::uint64_t DistanceField::repair(const GridGraph& before, const GridGraph& after, const std::vector<Cell>& changed,
@@ -351,7 +337,7 @@ std::uint64_t DistanceField::repair(const GridGraph& before, const GridGraph& af
   charges_ = false;  // what the labels cost from here on is the return value
   const bool was_blocked = before.map().blocked(goal_);
   if (after.map().blocked(goal_)) {
-    if (!was_blocked) build(after, scratch);  // every label unreached
+    if (!was_blocked) build(after);  // every label unreached
     charges_ = false;
     return 0;
   }
@@ -366,7 +352,7 @@ std::uint64_t DistanceField::repair(const GridGraph& before, const GridGraph& af
     bytes_.store(memory_size(), std::memory_order_release);
     return *expanded;
   }
-  build(after, scratch);
+  build(after);
   charges_ = false;
   return expanded_;
 }

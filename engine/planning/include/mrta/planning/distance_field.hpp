@@ -16,10 +16,8 @@
 
 namespace mrta::planning {
 
-/// The three ring buckets of a field build and the marks of a repair, reused between
-/// builds and repairs to keep their capacity.
+/// The marks of a repair, reused between repairs to keep their capacity.
 struct FieldScratch {
-  std::vector<std::uint32_t> buckets[3];
   std::vector<std::uint8_t> marks;      ///< per cell: 1 touched by the change, 2 relabelled
   std::vector<std::uint32_t> touched;   ///< changed cells and their neighbours
   std::vector<std::uint32_t> affected;  ///< cells whose old label lost its support
@@ -49,7 +47,7 @@ class DistanceField {
 
   /// Builds the whole field of `goal` (none reached when it is blocked) by Dijkstra with a
   /// bucket queue.
-  DistanceField(const GridGraph& graph, Cell goal, FieldScratch& scratch);
+  DistanceField(const GridGraph& graph, Cell goal);
   /// Starts the field of `goal` lazily: only the goal is settled until cells are read.
   DistanceField(const GridGraph& graph, Cell goal, Lazy);
   DistanceField(const DistanceField& other);
@@ -84,7 +82,7 @@ class DistanceField {
   std::size_t memory_bytes() const { return bytes_.load(std::memory_order_acquire); }
 
  private:
-  void build(const GridGraph& graph, FieldScratch& scratch);
+  void build(const GridGraph& graph);                            // the whole field: start() grown to its end
   void start(const GridGraph& graph);                            // a lazy search settled up to the goal only
   void grow(const GridGraph& graph, std::uint32_t until) const;  // mutex_ held (or not yet shared)
   void finish() const;                                           // marks it complete, frees the frontier
