@@ -26,6 +26,10 @@ struct Packing {
   static MoveCount decode(Word w) {
     return MoveCount{static_cast<std::uint32_t>(orthogonal(w)), static_cast<std::uint32_t>(diagonal(w))};
   }
+  // Stored words are the label plus one (wrapping), so that the unreached label is stored as 0
+  // and a field starts on zeroed memory that nothing has to write (zeroed_array.hpp).
+  static Word load(Word stored) { return stored - 1; }
+  static Word save(Word label) { return label + 1; }
   // True when one more move of each kind still leaves both counts below kCountMask.
   static bool room(Word w) { return orthogonal(w) + 1 < kCountMask && diagonal(w) + 1 < kCountMask; }
 };
@@ -63,7 +67,7 @@ Offsets offsets_of(const GridGraph& graph) {
 template <class C, class Word>
 bool expand(const GridGraph& graph, const Offsets& offsets, std::uint32_t i, Word* labels,
             std::vector<std::uint32_t> (&ring)[3]) {
-  const Word w = labels[i];
+  const Word w = C::load(labels[i]);
   if (!C::room(w)) return false;
   const Word via[2] = {w + C::kOrthogonal, w + C::kDiagonal};
   const decltype(C::key(w)) key[2] = {C::key(via[0]), C::key(via[1])};
@@ -72,12 +76,12 @@ bool expand(const GridGraph& graph, const Offsets& offsets, std::uint32_t i, Wor
   auto relax = [&](int d) {
     const int kind = d >> 2;  // 0 orthogonal, 1 diagonal
     const auto n = static_cast<std::uint32_t>(static_cast<std::ptrdiff_t>(i) + offsets[d]);
-    const auto old = C::key(labels[n]);
+    const auto old = C::key(C::load(labels[n]));
     if (key[kind] < old) {
       // A cell already queued in this bucket keeps its one entry there; the unreached
       // label's bucket is never a real one.
       if (C::bucket(old) != bucket[kind]) into[kind]->push_back(n);
-      labels[n] = via[kind];
+      labels[n] = C::save(via[kind]);
     }
   };
   const unsigned moves = graph.moves(i);
@@ -105,7 +109,7 @@ constexpr std::uint32_t kEverything = ~std::uint32_t{0};
 
 template <class C, class Word>
 struct Growth {
-  std::vector<Word>& labels;
+  ZeroedArray<Word>& labels;
   std::vector<std::uint32_t> (&ring)[3];
   std::uint64_t& next;
   std::vector<std::uint64_t>& done;
@@ -114,9 +118,9 @@ struct Growth {
 
 template <class C, class Word>
 void seed(const GridGraph& graph, std::uint32_t goal, Growth<C, Word> g) {
-  g.labels.assign(graph.size(), C::kUnreached);
+  g.labels = ZeroedArray<Word>(graph.size());  // every label unreached
   for (auto& bucket : g.ring) bucket.clear();
-  g.labels[goal] = 0;
+  g.labels[goal] = C::save(0);
   g.ring[0].push_back(goal);
   g.next = 0;
   g.done.assign(1, 0);
@@ -132,12 +136,12 @@ bool grow_labels(const GridGraph& graph, Growth<C, Word> g, std::uint32_t until,
       complete = true;
       return true;
     }
-    if (until != kEverything && C::bucket(C::key(data[until])) <= g.next) return true;
+    if (until != kEverything && C::bucket(C::key(C::load(data[until]))) <= g.next) return true;
     std::vector<std::uint32_t>& bucket = g.ring[g.next % 3];
     // Index loop: expand() never appends to bucket k, but the loop stays valid if it did.
     for (std::size_t j = 0; j < bucket.size(); ++j) {
       const std::uint32_t i = bucket[j];
-      if (C::bucket(C::key(data[i])) != g.next) continue;  // settled earlier in a lower bucket
+      if (C::bucket(C::key(C::load(data[i]))) != g.next) continue;  // settled earlier in a lower bucket
       if (!expand<C>(graph, offsets, i, data, g.ring)) return false;
       ++g.expanded;
     }
@@ -159,9 +163,10 @@ bool grow_labels(const GridGraph& graph, Growth<C, Word> g, std::uint32_t until,
 // nothing when a count would outgrow the codec or more than `max_forgotten` labels are lost.
 template <class C, class Word>
 std::optional<std::uint64_t> repair_labels(const GridGraph& before, const GridGraph& after,
-                                           const std::vector<Cell>& changed, std::vector<Word>& labels, FieldScratch& s,
+                                           const std::vector<Cell>& changed, ZeroedArray<Word>& stored, FieldScratch& s,
                                            std::size_t max_forgotten) {
   const GridMap& map = after.map();
+  auto label = [&](std::uint32_t i) { return C::load(stored[i]); };
   s.marks.resize(after.size(), 0);
   s.touched.clear();
   s.affected.clear();
@@ -184,10 +189,10 @@ std::optional<std::uint64_t> repair_labels(const GridGraph& before, const GridGr
   };
   // label[u] == label[v] + the move u -> v (of direction d's kind)
   auto tight = [&](std::uint32_t u, std::uint32_t v, int d) {
-    if (labels[u] == C::kUnreached || labels[v] == C::kUnreached) return false;
-    MoveCount want = C::decode(labels[v]);
+    if (label(u) == C::kUnreached || label(v) == C::kUnreached) return false;
+    MoveCount want = C::decode(label(v));
     ++(GridGraph::diagonal(d) ? want.diagonal : want.orthogonal);
-    return C::decode(labels[u]) == want;
+    return C::decode(label(u)) == want;
   };
   for (const Cell& c : changed) {
     touch(c);
@@ -196,7 +201,7 @@ std::optional<std::uint64_t> repair_labels(const GridGraph& before, const GridGr
   }
   // Phase 1: labels that lost their support.
   for (const std::uint32_t u : s.touched) {
-    if (map.blocked(after.cell(u)) && labels[u] != C::kUnreached) mark(u);
+    if (map.blocked(after.cell(u)) && label(u) != C::kUnreached) mark(u);
     for (unsigned lost = before.moves(u) & ~after.moves(u); lost != 0; lost &= lost - 1) {
       const int d = std::countr_zero(lost);
       if (tight(u, neighbour(u, d), d)) mark(u);
@@ -215,21 +220,21 @@ std::optional<std::uint64_t> repair_labels(const GridGraph& before, const GridGr
     for (const std::uint32_t i : s.affected) s.marks[i] = 0;
     return std::nullopt;
   }
-  for (const std::uint32_t a : s.affected) labels[a] = C::kUnreached;
+  for (const std::uint32_t a : s.affected) stored[a] = C::save(C::kUnreached);
   // Phase 2: seeds from the unmarked neighbours and across new moves.
   using Key = decltype(C::key(Word{}));
   std::priority_queue<std::pair<Key, std::uint32_t>, std::vector<std::pair<Key, std::uint32_t>>, std::greater<>> open;
   bool overflow = false;
   auto offer = [&](std::uint32_t to, std::uint32_t from, int d) {
-    const Word w = labels[from];
+    const Word w = label(from);
     if (w == C::kUnreached) return;
     if (!C::room(w)) {
       overflow = true;
       return;
     }
     const Word via = w + (GridGraph::diagonal(d) ? C::kDiagonal : C::kOrthogonal);
-    if (C::key(via) < C::key(labels[to])) {
-      labels[to] = via;
+    if (C::key(via) < C::key(label(to))) {
+      stored[to] = C::save(via);
       open.emplace(C::key(via), to);
     }
   };
@@ -250,7 +255,7 @@ std::optional<std::uint64_t> repair_labels(const GridGraph& before, const GridGr
   while (!open.empty() && !overflow) {
     const auto [key, i] = open.top();
     open.pop();
-    if (key != C::key(labels[i])) continue;
+    if (key != C::key(label(i))) continue;
     ++expanded;
     for (unsigned mask = after.moves(i); mask != 0; mask &= mask - 1) {
       const int d = std::countr_zero(mask);
@@ -281,12 +286,12 @@ DistanceField::DistanceField(const DistanceField& other) : goal_(other.goal_) {
 }
 
 void DistanceField::start(const GridGraph& graph) {
-  std::vector<std::uint32_t>().swap(narrow_);
-  std::vector<std::uint64_t>().swap(wide_);
+  narrow_ = {};
+  wide_ = {};
   for (auto& bucket : frontier_) std::vector<std::uint32_t>().swap(bucket);
   charges_ = true;
   if (graph.map().blocked(goal_)) {
-    narrow_.assign(graph.size(), Narrow::kUnreached);
+    narrow_ = ZeroedArray<std::uint32_t>(graph.size());  // every label unreached
     expanded_ = 0;
     next_ = 0;
     done_.assign(1, 0);
@@ -295,7 +300,7 @@ void DistanceField::start(const GridGraph& graph) {
     seed(graph, graph.index(goal_), Growth<Narrow, std::uint32_t>{narrow_, frontier_, next_, done_, expanded_});
     complete_.store(false, std::memory_order_release);
   }
-  bytes_.store(narrow_.capacity() * sizeof(std::uint32_t), std::memory_order_release);
+  bytes_.store(narrow_.bytes(), std::memory_order_release);
 }
 
 // Grows in the 16-bit codec; on an overflow starts again in the 64-bit one (the same buckets,
@@ -309,9 +314,9 @@ void DistanceField::grow(const GridGraph& graph, std::uint32_t until) const {
       if (complete) finish();
       return;
     }
-    std::vector<std::uint32_t>().swap(narrow_);  // release the 16-bit attempt
+    narrow_ = {};  // release the 16-bit attempt
     seed(graph, graph.index(goal_), Growth<Wide, std::uint64_t>{wide_, frontier_, next_, done_, expanded_});
-    bytes_.store(wide_.capacity() * sizeof(std::uint64_t), std::memory_order_release);
+    bytes_.store(wide_.bytes(), std::memory_order_release);
   }
   // The 64-bit counts cannot overflow on any map that fits in memory.
   grow_labels(graph, Growth<Wide, std::uint64_t>{wide_, frontier_, next_, done_, expanded_}, until, complete);
@@ -359,11 +364,13 @@ std::uint64_t DistanceField::repair(const GridGraph& before, const GridGraph& af
 
 std::optional<MoveCount> DistanceField::stored(std::uint32_t i) const {
   if (!wide_.empty()) {
-    if (wide_[i] == Wide::kUnreached) return std::nullopt;
-    return Wide::decode(wide_[i]);
+    const std::uint64_t w = Wide::load(wide_[i]);
+    if (w == Wide::kUnreached) return std::nullopt;
+    return Wide::decode(w);
   }
-  if (narrow_[i] == Narrow::kUnreached) return std::nullopt;
-  return Narrow::decode(narrow_[i]);
+  const std::uint32_t w = Narrow::load(narrow_[i]);
+  if (w == Narrow::kUnreached) return std::nullopt;
+  return Narrow::decode(w);
 }
 
 // Only for a final label: its bucket is at most the next one to expand, which done_ holds.
@@ -374,8 +381,8 @@ DistanceField::Reading DistanceField::label(std::uint32_t i) const {
   if (!r.moves) {
     r.expanded = expanded_;
   } else {
-    const std::uint64_t bucket =
-        wide_.empty() ? Narrow::bucket(Narrow::key(narrow_[i])) : Wide::bucket(Wide::key(wide_[i]));
+    const std::uint64_t bucket = wide_.empty() ? Narrow::bucket(Narrow::key(Narrow::load(narrow_[i])))
+                                               : Wide::bucket(Wide::key(Wide::load(wide_[i])));
     r.expanded = done_[static_cast<std::size_t>(bucket)];
   }
   return r;
@@ -444,8 +451,6 @@ std::vector<Cell> DistanceField::walk_down(const GridGraph& graph, Cell from) co
   return path;
 }
 
-std::size_t DistanceField::memory_size() const {
-  return narrow_.capacity() * sizeof(std::uint32_t) + wide_.capacity() * sizeof(std::uint64_t);
-}
+std::size_t DistanceField::memory_size() const { return narrow_.bytes() + wide_.bytes(); }
 
 }  // namespace mrta::planning

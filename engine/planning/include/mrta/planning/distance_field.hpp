@@ -4,6 +4,7 @@
 // segments because their cost is the same in every bundle; a field per task goal serves all
 // segments ending at that task with one search, since the static map never changes.
 #include "mrta/planning/grid_graph.hpp"
+#include "mrta/planning/zeroed_array.hpp"
 
 #include <atomic>
 #include <cstdint>
@@ -25,7 +26,8 @@ struct FieldScratch {
 
 /// Exact move counts from every cell to one goal. The search runs in the field's own storage:
 /// 4 bytes per cell (two 16-bit counts), or 8 when a count does not fit in 16 bits (a path of
-/// 65535 or more moves of one kind, only possible on very large maps).
+/// 65535 or more moves of one kind, only possible on very large maps). The storage starts on
+/// zeroed pages: only the pages of cells the search reached become resident.
 ///
 /// A field is either built whole or grown lazily (docs/method.md, "Lazy fields"): a lazy
 /// field keeps its Dijkstra frontier and settles cells bucket by bucket only as far as the
@@ -100,8 +102,9 @@ class DistanceField {
   mutable std::uint64_t next_ = 0;                  // the next bucket to expand
   mutable std::vector<std::uint64_t> done_;         // done_[k]: cells expanded in buckets below k
   mutable std::vector<std::uint32_t> frontier_[3];  // the ring of buckets of a growing search
-  mutable std::vector<std::uint32_t> narrow_;       ///< orthogonal | diagonal << 16, all ones when unreached
-  mutable std::vector<std::uint64_t> wide_;         ///< orthogonal | diagonal << 32; used when narrow_ overflowed
+  // Labels, stored plus one (0: unreached; see distance_field.cpp), on zeroed pages.
+  mutable ZeroedArray<std::uint32_t> narrow_;  ///< orthogonal | diagonal << 16, all ones when unreached
+  mutable ZeroedArray<std::uint64_t> wide_;    ///< orthogonal | diagonal << 32; used when narrow_ overflowed
 };
 
 class AStarTravelCost;
