@@ -122,7 +122,9 @@ void check_against_oracle(const test::Instance& in, const OracleCase& c, TravelC
   // (their union of segments is a lower bound for any method), and far less than all of them.
   // (A warm round plans the agent's K_1 first segments up front whatever K_b is.)
   const std::int64_t calls = cache.planner_calls() - calls_before;
-  if (!warm) EXPECT_LE(calls * 2, std::int64_t(needed.size()) * 3);
+  if (!warm) {
+    EXPECT_LE(calls * 2, std::int64_t(needed.size()) * 3);
+  }
   EXPECT_LT(calls * 4, std::int64_t(distinct_segments(tree)) * 3);
 }
 
