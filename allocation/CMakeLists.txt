@@ -14,6 +14,7 @@ add_library(mrta_allocation
   src/lp_relaxation.cpp
   src/clique_cuts.cpp
   src/local_search.cpp
+  src/cluster_search.cpp
   src/column_reduction.cpp
   src/memo_table.cpp
   # bidders

@@ -18,6 +18,7 @@
 // entered). Columns that no optimum needs are dropped first (column_reduction.hpp).
 #include "exact_solver.hpp"
 
+#include "cluster_search.hpp"
 #include "column_reduction.hpp"
 #include "lagrangian.hpp"
 #include "local_search.hpp"
@@ -46,6 +47,8 @@ constexpr LpDef kRootLp{100000, 10, 1500, CliqueDef{0.02, 100, 300}, true};  // 
 constexpr int kImprovePasses = 20;                                           // local search sweeps over the agents
 constexpr int kImproveCandidates = 30;                                       // columns tried per agent and sweep
 constexpr DescentDef kNodeDescent{30, 3};
+constexpr ClusterDef kClusters{8, 1000};  // cluster moves (cluster_search.hpp), on rounds of more agents
+constexpr double kClusterShare = 0.5;     // of the budget past the plain search, for cluster moves
 
 /// Task prices of one subtree and what follows from them.
 struct Pricing {
@@ -376,6 +379,7 @@ SolveResult ExactSolver::solve(const WdpProblem& problem) {
   const Search* last = &search;
   std::optional<LpSolution> lp;
   std::optional<Search> priced;
+  std::int64_t extra_work = 0;  // work units of cluster moves
   if (!done) {
     // The root runs even when no budget is left for a second search: its bound (and its
     // incumbents) are what an exhausted budget reports. Past it the search works on the pool
@@ -387,11 +391,30 @@ SolveResult ExactSolver::solve(const WdpProblem& problem) {
     last = &*priced;
     Descent root = root_prices(rows, *lp, *priced);
     bound = root.bound;
+    // Rounds of more agents than a cluster keep part of the budget for cluster moves: past
+    // the root, the priced search rarely proves such a round, and its incumbents improve
+    // less per node than those of the moves (docs/performance.md).
+    const std::int64_t past_plain = std::max<std::int64_t>(limit - kPlainBudget, 0);
+    const std::int64_t cluster_budget =
+        pool.agents > kClusters.agents ? static_cast<std::int64_t>(static_cast<double>(past_plain) * kClusterShare) : 0;
     if (limit > kPlainBudget) {
       priced->set_root_prices(std::move(root.prices));
       priced->enable_repricing();
-      done = priced->run(limit);
+      done = priced->run(limit - cluster_budget);
       bound = std::min(bound, priced->open_bound());
+    }
+    if (!done && cluster_budget > 0) {
+      const SubSolve sub = [&](const WdpProblem& round, std::int64_t budget) {
+        SolverDef def{.budget = budget, .time_limit_ms = 0.0, .stop = def_.stop};
+        if (deadline.at)
+          def.time_limit_ms = std::max(
+              1e-3, std::chrono::duration<double, std::milli>(*deadline.at - std::chrono::steady_clock::now()).count());
+        return ExactSolver(def).solve(round);
+      };
+      const ClusterResult moved = improve_by_clusters(pool, priced->best_choice(), kClusters, cluster_budget, sub,
+                                                      [&] { return deadline.passed(); });
+      priced->offer(moved.packing);
+      extra_work = moved.work;
     }
     if (!done) priced->offer(improve_packing(rows, priced->best_choice(), kImprovePasses, kImproveCandidates));
   }
@@ -401,7 +424,7 @@ SolveResult ExactSolver::solve(const WdpProblem& problem) {
   result.status = done ? SolveStatus::Optimal : SolveStatus::Feasible;
   result.bound = done ? result.objective : std::max(result.objective, bound);
   if (!done && result.bound <= result.objective + kTolerance) result.status = SolveStatus::Optimal;
-  result.nodes = last->nodes();
+  result.nodes = last->nodes() + extra_work;
   return result;
 }
 

@@ -268,6 +268,31 @@ TYPED_TEST(SolverContract, ExhaustedBudgetReportsAValidBound) {
   }
 }
 
+// The same on rounds of more agents than a cluster move frees (the exact solver spends part
+// of a budget past its plain search on such moves): still a packing, a valid bound, and
+// Optimal only when proved.
+TYPED_TEST(SolverContract, ExhaustedBudgetOnManyAgentsReportsAValidBound) {
+  Rng rng(78);
+  auto full = this->solver();
+  for (int i = 0; i < 8; ++i) {
+    const WdpProblem p = clustered_problem(rng, 10 + static_cast<int>(rng.below(4)),
+                                           14 + static_cast<int>(rng.below(8)), 30 + static_cast<int>(rng.below(40)));
+    const SolveResult best = full->solve(p);
+    ASSERT_EQ(best.status, SolveStatus::Optimal) << "instance " << i;
+    for (std::int64_t budget : {1500, 3000, 8000}) {
+      const SolveResult r = this->solver(budget)->solve(p);
+      ASSERT_NE(r.status, SolveStatus::Failed) << "instance " << i << " budget " << budget;
+      EXPECT_TRUE(feasible(p, r.chosen)) << "instance " << i << " budget " << budget;
+      EXPECT_NEAR(value_of(p, r.chosen), r.objective, 1e-6) << "instance " << i << " budget " << budget;
+      EXPECT_LE(r.objective, best.objective + 1e-6) << "instance " << i << " budget " << budget;
+      EXPECT_GE(r.bound, best.objective - 1e-6) << "instance " << i << " budget " << budget;
+      if (r.status == SolveStatus::Optimal) {
+        EXPECT_NEAR(r.objective, best.objective, 1e-6);
+      }
+    }
+  }
+}
+
 // A combinatorial auction (goods = tasks 0-3, bidders = agents 0-3, each bidder wins at
 // most one of its XOR bids). Bidder 0: {0,1} 6, {2} 3, {0,1,2,3} 10; bidder 1: {1,2} 5, {3} 4;
 // bidder 2: {0} 3, {2,3} 6; bidder 3: {1} 2.5, {3} 4.2. Enumerating all 3*3*3*3 choices,

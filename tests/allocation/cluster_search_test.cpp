@@ -1,0 +1,115 @@
+// Cluster moves over a packing (cluster_search.hpp): a crowded chain that one-agent moves
+// cannot fix, whole-round clusters against brute force, the budget and the relatedness order.
+#include "cluster_search.hpp"
+#include "local_search.hpp"
+#include "mrta/core/rng.hpp"
+#include "set_packing.hpp"
+
+#include <gtest/gtest.h>
+
+#include <numeric>
+
+namespace mrta::allocation {
+namespace {
+
+ColumnPool pool_of(const WdpProblem& p) {
+  std::vector<int> all(p.columns.size());
+  std::iota(all.begin(), all.end(), 0);
+  return make_pool(p, all);
+}
+
+double value_of(const ColumnPool& pool, const std::vector<int>& packing) {
+  double v = 0.0;
+  for (int c : packing) v += pool.value[static_cast<std::size_t>(c)];
+  return v;
+}
+
+SubSolve exact_sub() {
+  return [](const WdpProblem& round, std::int64_t budget) {
+    return make_solver("exact", SolverDef{.budget = budget, .stop = {}})->solve(round);
+  };
+}
+
+const auto kNever = [] { return false; };
+
+// Tasks 0-5 in a chain. Agent 0: {1,2} 10 (col 0), {2,3} 9 (col 1); agent 1: {3,4} 10 (col 2),
+// {4,5} 9 (col 3); agent 2: {0,1} 10 (col 4). Held: agent 0 {1,2}, agent 1 {3,4}, agent 2
+// idle (20). The optimum (28) shifts all three: {0,1}, {2,3}, {4,5}. Giving agent 2 its bundle
+// evicts agent 0, who then fits nowhere (no gain); agent 0 moving to {2,3} evicts agent 1 into
+// {4,5} (18 < 20): no one-agent move gains.
+WdpProblem chain() {
+  return WdpProblem{
+      3, 6, {{0, {1, 2}, 10.0}, {0, {2, 3}, 9.0}, {1, {3, 4}, 10.0}, {1, {4, 5}, 9.0}, {2, {0, 1}, 10.0}}};
+}
+
+TEST(ClusterSearch, ShiftsAChainThatOneAgentMovesCannot) {
+  const ColumnPool pool = pool_of(chain());
+  const std::vector<int> held{0, 2};
+  EXPECT_EQ(improve_packing(pool, held, 20, 30), held);
+  const ClusterResult r = improve_by_clusters(pool, held, ClusterDef{3, 1000}, 100000, exact_sub(), kNever);
+  EXPECT_EQ(r.packing, (std::vector<int>{1, 3, 4}));
+  EXPECT_DOUBLE_EQ(value_of(pool, r.packing), 28.0);
+  EXPECT_EQ(r.improving, 1);
+  EXPECT_GE(r.moves, 2);  // after the gain, one more cycle finds nothing
+  EXPECT_GT(r.work, 0);
+  // Clusters of two cannot shift all three: the packing stays.
+  const ClusterResult pairs = improve_by_clusters(pool, held, ClusterDef{2, 1000}, 100000, exact_sub(), kNever);
+  EXPECT_EQ(pairs.packing, held);
+  EXPECT_EQ(pairs.improving, 0);
+  EXPECT_EQ(pairs.moves, 3);  // one cycle over the three seeds
+}
+
+TEST(ClusterSearch, RelatedAgentsByTasksShared) {
+  const ColumnPool pool = pool_of(chain());
+  // Agent 0's tasks {1,2,3} meet agent 1's {3,4,5} in one task and agent 2's {0,1} in one.
+  const std::vector<std::vector<int>> related = related_agents(pool);
+  EXPECT_EQ(related[0], (std::vector<int>{1, 2}));
+  EXPECT_EQ(related[1], (std::vector<int>{0}));
+  EXPECT_EQ(related[2], (std::vector<int>{0}));
+}
+
+TEST(ClusterSearch, NoBudgetNoMoves) {
+  const ColumnPool pool = pool_of(chain());
+  const ClusterResult r = improve_by_clusters(pool, {0, 2}, ClusterDef{3, 1000}, 0, exact_sub(), kNever);
+  EXPECT_EQ(r.packing, (std::vector<int>{0, 2}));
+  EXPECT_EQ(r.moves, 0);
+  EXPECT_EQ(r.work, 0);
+  const ClusterResult stopped =
+      improve_by_clusters(pool, {0, 2}, ClusterDef{3, 1000}, 100000, exact_sub(), [] { return true; });
+  EXPECT_EQ(stopped.moves, 0);
+}
+
+// A cluster holding every agent re-solves the whole round: from the empty packing it reaches
+// the optimum; from the greedy packing, clusters of two give a packing never worth less.
+TEST(ClusterSearch, WholeRoundClustersReachTheOptimum) {
+  Rng rng(91);
+  for (int i = 0; i < 60; ++i) {
+    const int agents = 2 + static_cast<int>(rng.below(4));
+    const int tasks = 3 + static_cast<int>(rng.below(8));
+    WdpProblem p{agents, tasks, {}};
+    for (int a = 0; a < agents; ++a) {
+      const int bids = 1 + static_cast<int>(rng.below(6));
+      for (int b = 0; b < bids; ++b) {
+        std::vector<int> bundle;
+        for (int t = 0; t < tasks; ++t)
+          if (rng.below(3) == 0) bundle.push_back(t);
+        if (bundle.empty()) bundle.push_back(static_cast<int>(rng.below(static_cast<std::uint64_t>(tasks))));
+        p.columns.push_back(WdpColumn{a, bundle, 1.0 + static_cast<double>(rng.below(100))});
+      }
+    }
+    const ColumnPool pool = pool_of(p);
+    const SolveResult best = make_solver("exact")->solve(p);
+    const ClusterResult whole = improve_by_clusters(pool, {}, ClusterDef{agents, 100000}, 1000000, exact_sub(), kNever);
+    EXPECT_NEAR(value_of(pool, whole.packing), best.objective, 1e-9) << "instance " << i;
+    EXPECT_TRUE(is_packing(p, whole.packing)) << "instance " << i;
+    std::vector<int> all(p.columns.size());
+    std::iota(all.begin(), all.end(), 0);
+    const std::vector<int> start = greedy_packing(p, all);
+    const ClusterResult small = improve_by_clusters(pool, start, ClusterDef{2, 1000}, 1000000, exact_sub(), kNever);
+    EXPECT_TRUE(is_packing(p, small.packing)) << "instance " << i;
+    EXPECT_GE(value_of(pool, small.packing), value_of(pool, start) - 1e-9) << "instance " << i;
+  }
+}
+
+}  // namespace
+}  // namespace mrta::allocation
