@@ -49,6 +49,7 @@ constexpr int kImproveCandidates = 30;                                       // 
 constexpr DescentDef kNodeDescent{30, 3};
 constexpr ClusterDef kClusters{8, 1000};  // cluster moves (cluster_search.hpp), on rounds of more agents
 constexpr double kClusterShare = 0.5;     // of the budget past the plain search, for cluster moves
+constexpr double kClusterGap = 0.005;     // ... when the root's relative gap is above this
 
 /// Task prices of one subtree and what follows from them.
 struct Pricing {
@@ -391,12 +392,14 @@ SolveResult ExactSolver::solve(const WdpProblem& problem) {
     last = &*priced;
     Descent root = root_prices(rows, *lp, *priced);
     bound = root.bound;
-    // Rounds of more agents than a cluster keep part of the budget for cluster moves: past
-    // the root, the priced search rarely proves such a round, and its incumbents improve
-    // less per node than those of the moves (docs/performance.md).
+    // Rounds of more agents than a cluster, with a gap at the root worth closing, keep part
+    // of the budget for cluster moves: past the root, the priced search rarely proves such a
+    // round, and its incumbents improve less per node than those of the moves
+    // (docs/performance.md).
     const std::int64_t past_plain = std::max<std::int64_t>(limit - kPlainBudget, 0);
+    const bool moves = pool.agents > kClusters.agents && bound > 0.0 && (bound - priced->best()) / bound > kClusterGap;
     const std::int64_t cluster_budget =
-        pool.agents > kClusters.agents ? static_cast<std::int64_t>(static_cast<double>(past_plain) * kClusterShare) : 0;
+        moves ? static_cast<std::int64_t>(static_cast<double>(past_plain) * kClusterShare) : 0;
     if (limit > kPlainBudget) {
       priced->set_root_prices(std::move(root.prices));
       priced->enable_repricing();
