@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # tools/bench.sh --quick on a built tree: every Google Benchmark target leaves a CSV with its
 # runs (none failed), the 4-agent rounds are solved by both solvers and proved optimal, and
-# machine.txt says what ran.
+# machine.txt says what ran; with --rounds the dumped rounds stay, and solving them again gives
+# the same rounds, every one optimal.
 # Usage: bench_sh_test.sh SOURCE_DIR BUILD_DIR WORK_DIR
 set -euo pipefail
 src="$1" build="$2" work="$3"
-rm -rf "$work"
+rm -rf "$work" "$work.rounds"
 # The whole-mission benchmarks (a run of a paper scenario per iteration, fixed iteration
 # counts) are left out but one, and the 16-agent SSI rounds, so that the test stays short.
-MRTA_BENCH_FILTER='-^S1MapA|^S1MapC|Selective9|Mission|/16/200' bash "$src/tools/bench.sh" --quick --no-build --build "$build" --out "$work" >"$work.log" 2>&1 ||
+MRTA_BENCH_FILTER='-^S1MapA|^S1MapC|Selective9|Mission|/16/200' bash "$src/tools/bench.sh" --quick --no-build --build "$build" --out "$work" --rounds "$work.rounds" >"$work.log" 2>&1 ||
   { cat "$work.log" >&2; echo "tools/bench.sh failed" >&2; exit 1; }
 targets=$(sed -n 's/^mrta_add_bench(\([a-z_]*\) .*/\1/p' "$src/bench/CMakeLists.txt")
 [ -n "$targets" ] || { echo "no bench targets found" >&2; exit 1; }
@@ -28,5 +29,11 @@ for solver in exact cbc; do
   [ "$rounds" -ge 15 ] && [ "$optimal" = "$rounds" ] ||
     { echo "4x50 $solver: $optimal of $rounds rounds optimal" >&2; exit 1; }
 done
+kept=$(find "$work.rounds/4x50/rounds" -name 'round-*.json' | wc -l)
+exact_rounds=$(grep "^4x50,exact," "$work/rounds_summary.csv" | cut -d, -f3)
+[ "$kept" = "$exact_rounds" ] || { echo "kept $kept round files, solved $exact_rounds" >&2; exit 1; }
+again=$("$build/bench/bench_rounds" --solvers exact --out "$work/again.csv" "$work.rounds/4x50" | grep "^4x50,exact,")
+[ "$(echo "$again" | cut -d, -f3)" = "$exact_rounds" ] && [ "$(echo "$again" | cut -d, -f7)" = "$exact_rounds" ] ||
+  { echo "kept rounds solved again: $again" >&2; exit 1; }
 grep -q '^commit: ' "$work/machine.txt" || { echo "machine.txt has no commit" >&2; exit 1; }
 echo "ok"

@@ -5,9 +5,12 @@
 #   OUT/rounds_large.csv    the same for the 16x200 and 50x500 rounds (exact; a 20000-node budget)
 #   OUT/rounds_summary.csv  per workload and solver: median, p95, max ms, optimal rounds, worst gap
 #   OUT/machine.txt         what it ran on (cores, CPU, commit)
-# Usage: bash tools/bench.sh [--build DIR] [--out DIR] [--quick] [--no-build]
+# Usage: bash tools/bench.sh [--build DIR] [--out DIR] [--quick] [--no-build] [--rounds DIR]
 #   --quick: short Google Benchmark runs and only the first 20 of the 4-agent rounds (a smoke
 #            test, not a reference).
+#   --rounds DIR: keep the dumped rounds in DIR/<workload>; a workload already there is solved
+#            again instead of dumped. The runs that dump rounds take the solver's own answers,
+#            so after a solver change the later rounds differ: compare solvers on kept rounds.
 #   MRTA_BENCH_FILTER=F: a Google Benchmark filter for every target (`-REGEX` leaves out matches).
 # Compare two result folders with: python3 tools/bench_compare.py OLD_DIR NEW_DIR
 set -euo pipefail
@@ -16,12 +19,14 @@ build="$here/build"
 out="$here/out/bench"
 quick=0
 compile=1
+keep=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --build) build="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
     --quick) quick=1; shift ;;
     --no-build) compile=0; shift ;;
+    --rounds) keep="$2"; shift 2 ;;
     *) echo "error: tools/bench.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
@@ -35,8 +40,13 @@ if [ "$compile" = 1 ]; then
   cmake --build "$build" -j "$(nproc 2>/dev/null || echo 2)" --target $targets bench_rounds mrtasim
 fi
 
-rounds="$(mktemp -d)"
-trap 'rm -rf "$rounds"' EXIT
+scratch="$(mktemp -d)"
+trap 'rm -rf "$scratch"' EXIT
+rounds="$scratch/rounds"
+if [ -n "$keep" ]; then
+  mkdir -p "$keep"
+  rounds="$(cd "$keep" && pwd)"
+fi
 min_time=""
 [ "$quick" = 1 ] && min_time="--benchmark_min_time=0.01"
 filter=()
@@ -46,8 +56,8 @@ filter=()
 for t in $targets; do
   echo "== $t" >&2
   # shellcheck disable=SC2086
-  "$build/bench/$t" --benchmark_out="$rounds/$t.json" --benchmark_out_format=json $min_time "${filter[@]}" >/dev/null
-  /usr/bin/python3 "$here/tools/bench_csv.py" "$rounds/$t.json" "$out/$t.csv"
+  "$build/bench/$t" --benchmark_out="$scratch/$t.json" --benchmark_out_format=json $min_time "${filter[@]}" >/dev/null
+  /usr/bin/python3 "$here/tools/bench_csv.py" "$scratch/$t.json" "$out/$t.csv"
 done
 
 # Real rounds: dump the rounds of the workloads, then solve each with every solver in one
@@ -56,6 +66,10 @@ done
 dump() {  # NAME SCENARIO [--set ...]
   local name="$1" scenario="$2"
   shift 2
+  if [ -n "$keep" ] && [ -d "$rounds/$name/rounds" ]; then
+    echo "== rounds $name (kept, in $rounds/$name)" >&2
+    return
+  fi
   echo "== rounds $name" >&2
   "$build/app/mrtasim" run "$scenario" --runs 1 --jobs 1 --dump-rounds --no-render --no-timing --quiet \
     --out "$rounds/$name" "$@"
