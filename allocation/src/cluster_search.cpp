@@ -8,7 +8,7 @@ namespace mrta::allocation {
 
 namespace {
 
-constexpr double kGainTolerance = 1e-9;
+constexpr double kMoveGain = 1e-9;
 
 /// Per agent, the tasks any of its columns holds (one mask of pool.words words).
 std::vector<std::uint64_t> footprints(const ColumnPool& pool) {
@@ -107,7 +107,7 @@ ClusterResult improve_by_clusters(const ColumnPool& pool, const std::vector<int>
       const SolveResult r = solve(sub, std::min(def.move_budget, budget - out.work));
       out.work += r.nodes;
       ++out.moves;
-      if (!(r.objective > held + kGainTolerance)) continue;
+      if (!(r.objective > held + kMoveGain)) continue;
       for (int a : cluster) pick[static_cast<std::size_t>(a)] = -1;
       for (int s : r.chosen) {
         const int c = column_of[static_cast<std::size_t>(s)];

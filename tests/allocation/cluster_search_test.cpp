@@ -12,13 +12,13 @@
 namespace mrta::allocation {
 namespace {
 
-ColumnPool pool_of(const WdpProblem& p) {
+ColumnPool pool_over(const WdpProblem& p) {
   std::vector<int> all(p.columns.size());
   std::iota(all.begin(), all.end(), 0);
   return make_pool(p, all);
 }
 
-double value_of(const ColumnPool& pool, const std::vector<int>& packing) {
+double packing_worth(const ColumnPool& pool, const std::vector<int>& packing) {
   double v = 0.0;
   for (int c : packing) v += pool.value[static_cast<std::size_t>(c)];
   return v;
@@ -43,12 +43,12 @@ WdpProblem chain() {
 }
 
 TEST(ClusterSearch, ShiftsAChainThatOneAgentMovesCannot) {
-  const ColumnPool pool = pool_of(chain());
+  const ColumnPool pool = pool_over(chain());
   const std::vector<int> held{0, 2};
   EXPECT_EQ(improve_packing(pool, held, 20, 30), held);
   const ClusterResult r = improve_by_clusters(pool, held, ClusterDef{3, 1000}, 100000, exact_sub(), kNever);
   EXPECT_EQ(r.packing, (std::vector<int>{1, 3, 4}));
-  EXPECT_DOUBLE_EQ(value_of(pool, r.packing), 28.0);
+  EXPECT_DOUBLE_EQ(packing_worth(pool, r.packing), 28.0);
   EXPECT_EQ(r.improving, 1);
   EXPECT_GE(r.moves, 2);  // after the gain, one more cycle finds nothing
   EXPECT_GT(r.work, 0);
@@ -60,7 +60,7 @@ TEST(ClusterSearch, ShiftsAChainThatOneAgentMovesCannot) {
 }
 
 TEST(ClusterSearch, RelatedAgentsByTasksShared) {
-  const ColumnPool pool = pool_of(chain());
+  const ColumnPool pool = pool_over(chain());
   // Agent 0's tasks {1,2,3} meet agent 1's {3,4,5} in one task and agent 2's {0,1} in one.
   const std::vector<std::vector<int>> related = related_agents(pool);
   EXPECT_EQ(related[0], (std::vector<int>{1, 2}));
@@ -69,7 +69,7 @@ TEST(ClusterSearch, RelatedAgentsByTasksShared) {
 }
 
 TEST(ClusterSearch, NoBudgetNoMoves) {
-  const ColumnPool pool = pool_of(chain());
+  const ColumnPool pool = pool_over(chain());
   const ClusterResult r = improve_by_clusters(pool, {0, 2}, ClusterDef{3, 1000}, 0, exact_sub(), kNever);
   EXPECT_EQ(r.packing, (std::vector<int>{0, 2}));
   EXPECT_EQ(r.moves, 0);
@@ -97,17 +97,17 @@ TEST(ClusterSearch, WholeRoundClustersReachTheOptimum) {
         p.columns.push_back(WdpColumn{a, bundle, 1.0 + static_cast<double>(rng.below(100))});
       }
     }
-    const ColumnPool pool = pool_of(p);
+    const ColumnPool pool = pool_over(p);
     const SolveResult best = make_solver("exact")->solve(p);
     const ClusterResult whole = improve_by_clusters(pool, {}, ClusterDef{agents, 100000}, 1000000, exact_sub(), kNever);
-    EXPECT_NEAR(value_of(pool, whole.packing), best.objective, 1e-9) << "instance " << i;
+    EXPECT_NEAR(packing_worth(pool, whole.packing), best.objective, 1e-9) << "instance " << i;
     EXPECT_TRUE(is_packing(p, whole.packing)) << "instance " << i;
     std::vector<int> all(p.columns.size());
     std::iota(all.begin(), all.end(), 0);
     const std::vector<int> start = greedy_packing(p, all);
     const ClusterResult small = improve_by_clusters(pool, start, ClusterDef{2, 1000}, 1000000, exact_sub(), kNever);
     EXPECT_TRUE(is_packing(p, small.packing)) << "instance " << i;
-    EXPECT_GE(value_of(pool, small.packing), value_of(pool, start) - 1e-9) << "instance " << i;
+    EXPECT_GE(packing_worth(pool, small.packing), packing_worth(pool, start) - 1e-9) << "instance " << i;
   }
 }
 
