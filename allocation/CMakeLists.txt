@@ -15,6 +15,7 @@ add_library(mrta_allocation
   src/clique_cuts.cpp
   src/local_search.cpp
   src/cluster_search.cpp
+  src/group_bound.cpp
   src/column_reduction.cpp
   src/memo_table.cpp
   # bidders

@@ -20,6 +20,7 @@
 
 #include "cluster_search.hpp"
 #include "column_reduction.hpp"
+#include "group_bound.hpp"
 #include "lagrangian.hpp"
 #include "local_search.hpp"
 #include "lp_relaxation.hpp"
@@ -47,9 +48,11 @@ constexpr LpDef kRootLp{100000, 10, 1500, CliqueDef{0.02, 100, 300}, true};  // 
 constexpr int kImprovePasses = 20;                                           // local search sweeps over the agents
 constexpr int kImproveCandidates = 30;                                       // columns tried per agent and sweep
 constexpr DescentDef kNodeDescent{30, 3};
-constexpr ClusterDef kClusters{8, 1000};  // cluster moves (cluster_search.hpp), on rounds of more agents
-constexpr double kClusterShare = 0.5;     // of the budget past the plain search, for cluster moves
-constexpr double kClusterGap = 0.005;     // ... when the root's relative gap is above this
+constexpr ClusterDef kClusters{8, 1000};         // cluster moves (cluster_search.hpp), on rounds of more agents
+constexpr double kClusterShare = 0.5;            // of the budget past the plain search, for cluster moves
+constexpr double kClusterGap = 0.005;            // ... when the root's relative gap is above this
+constexpr GroupBoundDef kGroups{8, 200};         // the group bound (group_bound.hpp), after the moves,
+constexpr std::int64_t kGroupMinBudget = 10000;  // ... when at least this much budget is left
 
 /// Task prices of one subtree and what follows from them.
 struct Pricing {
@@ -420,6 +423,16 @@ SolveResult ExactSolver::solve(const WdpProblem& problem) {
       extra_work = moved.work;
     }
     if (!done) priced->offer(improve_packing(rows, priced->best_choice(), kImprovePasses, kImproveCandidates));
+    // What is left of the budget goes to a bound exact within groups of agents: past the
+    // root, nothing else lowers the bound of such rounds.
+    const std::int64_t left = limit - priced->nodes() - extra_work;
+    if (!done && moves && lp->solved && left >= kGroupMinBudget) {
+      const GroupBound groups =
+          group_bound(rows, lp->x, priced->best_choice(), kGroups, left, [&] { return deadline.passed(); });
+      extra_work += groups.work;
+      priced->offer(groups.packing);
+      bound = std::min(bound, groups.bound);
+    }
   }
   for (int c : last->best_choice()) result.chosen.push_back(pool.original[static_cast<std::size_t>(c)]);
   std::sort(result.chosen.begin(), result.chosen.end());

@@ -4,6 +4,7 @@
 #include "local_search.hpp"
 #include "mrta/core/rng.hpp"
 #include "set_packing.hpp"
+#include "wdp_fixtures.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,12 +12,6 @@
 
 namespace mrta::allocation {
 namespace {
-
-ColumnPool pool_over(const WdpProblem& p) {
-  std::vector<int> all(p.columns.size());
-  std::iota(all.begin(), all.end(), 0);
-  return make_pool(p, all);
-}
 
 double packing_worth(const ColumnPool& pool, const std::vector<int>& packing) {
   double v = 0.0;
@@ -43,7 +38,7 @@ WdpProblem chain() {
 }
 
 TEST(ClusterSearch, ShiftsAChainThatOneAgentMovesCannot) {
-  const ColumnPool pool = pool_over(chain());
+  const ColumnPool pool = fixtures::pool_of_all(chain());
   const std::vector<int> held{0, 2};
   EXPECT_EQ(improve_packing(pool, held, 20, 30), held);
   const ClusterResult r = improve_by_clusters(pool, held, ClusterDef{3, 1000}, 100000, exact_sub(), kNever);
@@ -60,7 +55,7 @@ TEST(ClusterSearch, ShiftsAChainThatOneAgentMovesCannot) {
 }
 
 TEST(ClusterSearch, RelatedAgentsByTasksShared) {
-  const ColumnPool pool = pool_over(chain());
+  const ColumnPool pool = fixtures::pool_of_all(chain());
   // Agent 0's tasks {1,2,3} meet agent 1's {3,4,5} in one task and agent 2's {0,1} in one.
   const std::vector<std::vector<int>> related = related_agents(pool);
   EXPECT_EQ(related[0], (std::vector<int>{1, 2}));
@@ -69,7 +64,7 @@ TEST(ClusterSearch, RelatedAgentsByTasksShared) {
 }
 
 TEST(ClusterSearch, NoBudgetNoMoves) {
-  const ColumnPool pool = pool_over(chain());
+  const ColumnPool pool = fixtures::pool_of_all(chain());
   const ClusterResult r = improve_by_clusters(pool, {0, 2}, ClusterDef{3, 1000}, 0, exact_sub(), kNever);
   EXPECT_EQ(r.packing, (std::vector<int>{0, 2}));
   EXPECT_EQ(r.moves, 0);
@@ -84,20 +79,9 @@ TEST(ClusterSearch, NoBudgetNoMoves) {
 TEST(ClusterSearch, WholeRoundClustersReachTheOptimum) {
   Rng rng(91);
   for (int i = 0; i < 60; ++i) {
-    const int agents = 2 + static_cast<int>(rng.below(4));
-    const int tasks = 3 + static_cast<int>(rng.below(8));
-    WdpProblem p{agents, tasks, {}};
-    for (int a = 0; a < agents; ++a) {
-      const int bids = 1 + static_cast<int>(rng.below(6));
-      for (int b = 0; b < bids; ++b) {
-        std::vector<int> bundle;
-        for (int t = 0; t < tasks; ++t)
-          if (rng.below(3) == 0) bundle.push_back(t);
-        if (bundle.empty()) bundle.push_back(static_cast<int>(rng.below(static_cast<std::uint64_t>(tasks))));
-        p.columns.push_back(WdpColumn{a, bundle, 1.0 + static_cast<double>(rng.below(100))});
-      }
-    }
-    const ColumnPool pool = pool_over(p);
+    const WdpProblem p = fixtures::small_random_round(rng, 4, 8, 6, 100);
+    const int agents = p.agents;
+    const ColumnPool pool = fixtures::pool_of_all(p);
     const SolveResult best = make_solver("exact")->solve(p);
     const ClusterResult whole = improve_by_clusters(pool, {}, ClusterDef{agents, 100000}, 1000000, exact_sub(), kNever);
     EXPECT_NEAR(packing_worth(pool, whole.packing), best.objective, 1e-9) << "instance " << i;

@@ -4,6 +4,7 @@
 #include "mrta/allocation/winner_solver.hpp"
 #include "mrta/core/rng.hpp"
 #include "sweep.hpp"
+#include "wdp_fixtures.hpp"
 
 #include <gtest/gtest.h>
 
@@ -32,27 +33,6 @@ double value_of(const WdpProblem& p, const std::vector<int>& chosen) {
   double sum = 0.0;
   for (int j : chosen) sum += p.columns[j].value;
   return sum;
-}
-
-/// Best packing by enumerating, agent by agent, none or each of its columns.
-double brute_force(const WdpProblem& p, int agent, std::vector<int>& used) {
-  if (agent == p.agents) return 0.0;
-  double best = brute_force(p, agent + 1, used);
-  for (const WdpColumn& c : p.columns) {
-    if (c.agent != agent) continue;
-    bool clash = false;
-    for (int t : c.tasks) clash = clash || used[t];
-    if (clash) continue;
-    for (int t : c.tasks) used[t] = 1;
-    best = std::max(best, c.value + brute_force(p, agent + 1, used));
-    for (int t : c.tasks) used[t] = 0;
-  }
-  return best;
-}
-
-double brute_force(const WdpProblem& p) {
-  std::vector<int> used(static_cast<std::size_t>(p.tasks), 0);
-  return brute_force(p, 0, used);
 }
 
 /// Random distinct tasks, 1..max_size of them.
@@ -207,7 +187,7 @@ TYPED_TEST(SolverContract, MatchesBruteForceOnSmallInstances) {
     const WdpProblem p = random_problem(rng, agents, tasks, static_cast<int>(rng.below(6)), 4);
     const SolveResult r = solver->solve(p);
     ASSERT_EQ(r.status, SolveStatus::Optimal) << "instance " << i;
-    ASSERT_NEAR(r.objective, brute_force(p), 1e-6) << "instance " << i;
+    ASSERT_NEAR(r.objective, fixtures::brute_force_optimum(p), 1e-6) << "instance " << i;
     ASSERT_TRUE(feasible(p, r.chosen)) << "instance " << i;
     ASSERT_NEAR(r.objective, value_of(p, r.chosen), 1e-9);
   }
@@ -279,7 +259,7 @@ TYPED_TEST(SolverContract, ExhaustedBudgetOnManyAgentsReportsAValidBound) {
                                            14 + static_cast<int>(rng.below(8)), 30 + static_cast<int>(rng.below(40)));
     const SolveResult best = full->solve(p);
     ASSERT_EQ(best.status, SolveStatus::Optimal) << "instance " << i;
-    for (std::int64_t budget : {1500, 3000, 8000}) {
+    for (std::int64_t budget : {1500, 3000, 8000, 40000}) {
       const SolveResult r = this->solver(budget)->solve(p);
       ASSERT_NE(r.status, SolveStatus::Failed) << "instance " << i << " budget " << budget;
       EXPECT_TRUE(feasible(p, r.chosen)) << "instance " << i << " budget " << budget;

@@ -1,0 +1,52 @@
+#pragma once
+// A bound on the set-packing program (paper, eq. 1) that is exact within groups of agents,
+// for the exact solver's rounds whose LP bound is loose. The agents are split into groups
+// (those whose columns conflict the most in the LP's solution together); the rows of the
+// tasks (and cuts) are priced between groups, each group keeps them within itself. For any
+// prices p >= 0,
+//   U(p) = sum of p over the rows + sum over groups of the group's best packing at the
+//          reduced values v_j - p(B_j),
+// bounds every packing: a packing's restriction to a group is a packing of the group, and
+// the priced rows are <= 1 rows of the program. With groups of one agent U is the
+// Lagrangian bound of lagrangian.hpp; larger groups see conflicts that the LP can split
+// fractionally (in a crowded corner the LP shares tasks between agents in ways no packing
+// can). The prices come from column generation: a master LP over whole-group packings (Clp),
+// priced by a depth-first search of each group.
+#include "lagrangian.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace mrta::allocation {
+
+/// Settings of the bound.
+struct GroupBoundDef {
+  int max_group = 8;     ///< agents per group at most
+  int iterations = 200;  ///< rounds of column generation at most
+};
+
+/// What the bound found.
+struct GroupBound {
+  double bound = 0.0;        ///< the lowest U(p) seen: a proven bound on every packing (infinity: none seen)
+  std::vector<int> packing;  ///< the best packing (pool columns) the group searches met
+  std::int64_t work = 0;     ///< nodes of the group searches, summed
+  int iterations = 0;        ///< rounds of column generation run
+  bool converged = false;    ///< every group searched to the end and none could raise the master
+};
+
+/// Groups of at most `max_group` agents: every pair of agents is weighted by its conflicts
+/// in `x` (per pool column; the sum of min(x_i, x_j) over their columns with x > 0 that share
+/// a row), and pairs are merged heaviest first (ties: lower agents first) while the merged
+/// group stays within the size. Each group lists its agents increasing; groups are ordered by
+/// their first agent.
+std::vector<std::vector<int>> conflict_groups(const ColumnPool& pool, const std::vector<double>& x, int max_group);
+
+/// The bound over `pool` (its tasks and cut rows alike), starting from the LP solution `x`
+/// and the packing `incumbent`; the group searches spend at most `budget` nodes in all and
+/// `out_of_time()` is checked between rounds. A search that runs out of nodes bounds its
+/// group by the sum of its agents' best reduced values instead. Deterministic.
+GroupBound group_bound(const ColumnPool& pool, const std::vector<double>& x, const std::vector<int>& incumbent,
+                       const GroupBoundDef& def, std::int64_t budget, const std::function<bool()>& out_of_time);
+
+}  // namespace mrta::allocation

@@ -1,0 +1,129 @@
+// The group-decomposition bound (group_bound.hpp): odd cycles that the LP and clique cuts
+// cannot close, the groups it forms, and validity against brute force.
+#include "group_bound.hpp"
+#include "mrta/allocation/winner_solver.hpp"
+#include "mrta/core/rng.hpp"
+#include "set_packing.hpp"
+#include "wdp_fixtures.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+namespace mrta::allocation {
+namespace {
+
+const auto kNoDeadline = [] { return false; };
+
+// Two five-cycles: in each, agent i of the cycle bids 10 on tasks {i, i+1 mod 5} of its own
+// five. At most two of a cycle's bundles are disjoint (optimum 40 in all), while the LP takes
+// every bundle at 1/2 (50); every clique is a pair of neighbours, which x = 1/2 never
+// violates, so clique cuts leave the LP at 50.
+WdpProblem two_five_cycles() {
+  WdpProblem p{10, 10, {}};
+  for (int cycle = 0; cycle < 2; ++cycle) {
+    for (int i = 0; i < 5; ++i)
+      p.columns.push_back(WdpColumn{cycle * 5 + i, {cycle * 5 + i, cycle * 5 + (i + 1) % 5}, 10.0});
+  }
+  return p;
+}
+
+TEST(GroupBound, ClosesOddCyclesThatTheLpSplits) {
+  const WdpProblem p = two_five_cycles();
+  const ColumnPool pool = fixtures::pool_of_all(p);
+  const std::vector<double> half(pool.value.size(), 0.5);
+  EXPECT_EQ(conflict_groups(pool, half, 8), (std::vector<std::vector<int>>{{0, 1, 2, 3, 4}, {5, 6, 7, 8, 9}}));
+  const GroupBound g = group_bound(pool, half, {}, GroupBoundDef{8, 200}, 1000000, kNoDeadline);
+  EXPECT_TRUE(g.converged);
+  EXPECT_NEAR(g.bound, 40.0, 1e-9);
+  EXPECT_TRUE(is_packing(p, g.packing));
+  EXPECT_NEAR(packing_value(p, g.packing), 40.0, 1e-9);
+  EXPECT_GT(g.work, 0);
+  // Groups of two cannot see a cycle: their bound stays above the optimum.
+  const GroupBound pairs = group_bound(pool, half, {}, GroupBoundDef{2, 200}, 1000000, kNoDeadline);
+  EXPECT_GT(pairs.bound, 40.0 + 1e-6);
+  EXPECT_LE(pairs.bound, 50.0 + 1e-9);
+  // No budget: no search, no bound.
+  const GroupBound none = group_bound(pool, half, {}, GroupBoundDef{8, 200}, 0, kNoDeadline);
+  EXPECT_EQ(none.work, 0);
+  EXPECT_EQ(none.bound, std::numeric_limits<double>::infinity());
+}
+
+TEST(GroupBound, GroupsMergeTheHeaviestConflictsFirst) {
+  // Agents 0-1 share task 0 at x 0.5 each; 1-2 share task 1 at x 0.3; 3 stands alone.
+  const WdpProblem p{4, 3, {{0, {0}, 1.0}, {1, {0, 1}, 1.0}, {2, {1}, 1.0}, {3, {2}, 1.0}}};
+  const ColumnPool pool = fixtures::pool_of_all(p);
+  const std::vector<double> x{0.5, 0.5, 0.3, 1.0};
+  EXPECT_EQ(conflict_groups(pool, x, 2), (std::vector<std::vector<int>>{{0, 1}, {2}, {3}}));
+  EXPECT_EQ(conflict_groups(pool, x, 3), (std::vector<std::vector<int>>{{0, 1, 2}, {3}}));
+  EXPECT_EQ(conflict_groups(pool, x, 1), (std::vector<std::vector<int>>{{0}, {1}, {2}, {3}}));
+}
+
+// On random rounds, from arbitrary fractional x and any budget (a search cut short bounds
+// its group loosely): the bound is never below the optimum and the packing is a packing;
+// with groups as large as the round and the budget to finish, the bound is the optimum.
+TEST(GroupBound, NeverBelowTheOptimumAndExactForOneGroup) {
+  Rng rng(404);
+  for (int i = 0; i < 80; ++i) {
+    const WdpProblem p = fixtures::small_random_round(rng, 5, 8, 5, 50);
+    const int agents = p.agents;
+    const double optimum = fixtures::brute_force_optimum(p);
+    const ColumnPool pool = fixtures::pool_of_all(p);
+    std::vector<double> x(pool.value.size());
+    for (double& v : x) v = static_cast<double>(rng.below(4)) / 4.0;
+    for (int group : {1, 2, agents}) {
+      for (std::int64_t budget : {1, 5, 50, 100000}) {
+        const GroupBound g = group_bound(pool, x, {}, GroupBoundDef{group, 200}, budget, kNoDeadline);
+        EXPECT_GE(g.bound, optimum - 1e-9) << "instance " << i << " group " << group << " budget " << budget;
+        EXPECT_TRUE(is_packing(p, g.packing)) << "instance " << i;
+        EXPECT_LE(packing_value(p, g.packing), optimum + 1e-9) << "instance " << i;
+      }
+    }
+    // With every column in x, agents that could conflict share a group: groups are the
+    // components of the conflict graph, which decompose the round exactly.
+    const std::vector<double> all(pool.value.size(), 1.0);
+    const GroupBound whole = group_bound(pool, all, {}, GroupBoundDef{agents, 500}, 10000000, kNoDeadline);
+    EXPECT_TRUE(whole.converged) << "instance " << i;
+    EXPECT_NEAR(whole.bound, optimum, 1e-6) << "instance " << i;
+    EXPECT_NEAR(packing_value(p, whole.packing), optimum, 1e-6) << "instance " << i;
+  }
+}
+
+// Through the exact solver: four seven-cycles of agents (agent i of a cycle bids on its tasks
+// {i, i+1} and, for less, on {i} alone). The LP splits every cycle, the 28 agents are too
+// many for the search to finish in half the budget, and cluster moves end early (each
+// agent's related agents are its two neighbours); what is left goes to the group bound,
+// which is exact on every cycle (groups of 7), so the round ends proved optimal.
+TEST(GroupBound, ProvesTheExactSolversRoundWhenTheLpCannot) {
+  Rng rng(7);
+  WdpProblem p{28, 28, {}};
+  double optimum = 0.0;
+  for (int cycle = 0; cycle < 4; ++cycle) {
+    WdpProblem one{7, 7, {}};
+    for (int i = 0; i < 7; ++i) {
+      const double pair = 10.0 + static_cast<double>(rng.below(100)) / 100.0;
+      const double single = 4.0 + static_cast<double>(rng.below(100)) / 100.0;
+      one.columns.push_back(WdpColumn{i, {i, (i + 1) % 7}, pair});
+      one.columns.push_back(WdpColumn{i, {i}, single});
+      p.columns.push_back(WdpColumn{cycle * 7 + i, {cycle * 7 + i, cycle * 7 + (i + 1) % 7}, pair});
+      p.columns.push_back(WdpColumn{cycle * 7 + i, {cycle * 7 + i}, single});
+    }
+    optimum += fixtures::brute_force_optimum(one);
+  }
+  const std::int64_t budget = 400000;
+  const SolveResult r = make_solver("exact", SolverDef{.budget = budget, .stop = {}})->solve(p);
+  EXPECT_EQ(r.status, SolveStatus::Optimal);
+  EXPECT_NEAR(r.objective, optimum, 1e-9);
+  EXPECT_NEAR(r.bound, optimum, 1e-6);
+  EXPECT_GT(r.nodes, budget / 2);  // the search alone did not finish: the group bound proved it
+  EXPECT_LE(r.nodes, budget + 2);
+  // With too little budget left for the group bound the bound stays above the optimum.
+  const SolveResult small = make_solver("exact", SolverDef{.budget = 10000, .stop = {}})->solve(p);
+  EXPECT_GE(small.bound, optimum - 1e-9);
+  EXPECT_LE(small.objective, optimum + 1e-9);
+}
+
+}  // namespace
+}  // namespace mrta::allocation
