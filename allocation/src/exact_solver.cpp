@@ -16,6 +16,9 @@
 // the best bound it can prove: the root's Lagrangian bound, or, when lower, the largest bound
 // of the work still open (each expanding level's untried children and the node being
 // entered). Columns that no optimum needs are dropped first (column_reduction.hpp).
+// Rounds of more than 8 agents still far from proved after the root share the budget with
+// cluster moves (cluster_search.hpp) and, with what is left, a bound exact within groups of
+// agents (group_bound.hpp).
 #include "exact_solver.hpp"
 
 #include "cluster_search.hpp"
@@ -383,7 +386,7 @@ SolveResult ExactSolver::solve(const WdpProblem& problem) {
   const Search* last = &search;
   std::optional<LpSolution> lp;
   std::optional<Search> priced;
-  std::int64_t extra_work = 0;  // work units of cluster moves
+  std::int64_t extra_work = 0;  // work units of cluster moves and the group bound
   if (!done) {
     // The root runs even when no budget is left for a second search: its bound (and its
     // incumbents) are what an exhausted budget reports. Past it the search works on the pool

@@ -60,8 +60,9 @@ class GroupSearch {
   }
 
   /// Searches with at most `cap` nodes, starting from the packing `start` (its columns worth
-  /// more than 0 at r) as the one to beat.
-  Result run(const std::vector<int>& start, std::int64_t cap) {
+  /// more than 0 at r) as the one to beat; `out_of_time()` is checked every 1024 nodes.
+  Result run(const std::vector<int>& start, std::int64_t cap, const std::function<bool()>& out_of_time) {
+    out_of_time_ = &out_of_time;
     Result out;
     for (const auto& list : lists_) out.upper += r_[static_cast<std::size_t>(list.front())];
     for (int c : start) {
@@ -101,7 +102,7 @@ class GroupSearch {
 
   void dfs(std::size_t level, double gained) {
     if (stopped_) return;
-    if (++nodes_ > cap_) {
+    if (++nodes_ > cap_ || ((nodes_ & 1023) == 0 && (*out_of_time_)())) {
       stopped_ = true;
       return;
     }
@@ -138,6 +139,7 @@ class GroupSearch {
   std::int64_t nodes_ = 0;
   std::int64_t cap_ = 0;
   bool stopped_ = false;
+  const std::function<bool()>* out_of_time_ = nullptr;
 };
 
 /// The master LP over group packings.
@@ -310,7 +312,7 @@ GroupBound group_bound(const ColumnPool& pool, const std::vector<double>& x, con
       for (int g = 0; g < count; ++g) {
         GroupSearch search(pool, groups[static_cast<std::size_t>(g)], r);
         const GroupSearch::Result found =
-            search.run(held[static_cast<std::size_t>(g)], std::max<std::int64_t>(budget - out.work, 0));
+            search.run(held[static_cast<std::size_t>(g)], std::max<std::int64_t>(budget - out.work, 0), out_of_time);
         out.work += found.nodes;
         bound += found.upper;
         exact = exact && found.complete;
