@@ -51,6 +51,22 @@ TEST(GroupBound, ClosesOddCyclesThatTheLpSplits) {
   EXPECT_EQ(none.bound, std::numeric_limits<double>::infinity());
 }
 
+// A deadline that passes stops the bound between rounds (before the first, or after one);
+// what it returns is still a bound.
+TEST(GroupBound, StopsAtTheDeadlineWithAValidBound) {
+  const WdpProblem p = two_five_cycles();
+  const ColumnPool pool = fixtures::pool_of_all(p);
+  const std::vector<double> half(pool.value.size(), 0.5);
+  const GroupBound at_once = group_bound(pool, half, {}, GroupBoundDef{8, 200}, 1000000, [] { return true; });
+  EXPECT_EQ(at_once.iterations, 0);
+  EXPECT_EQ(at_once.work, 0);
+  int calls = 0;
+  const GroupBound later = group_bound(pool, half, {}, GroupBoundDef{8, 200}, 1000000, [&] { return ++calls > 1; });
+  EXPECT_EQ(later.iterations, 1);
+  EXPECT_GE(later.bound, 40.0 - 1e-9);
+  EXPECT_FALSE(later.converged);
+}
+
 TEST(GroupBound, GroupsMergeTheHeaviestConflictsFirst) {
   // Agents 0-1 share task 0 at x 0.5 each; 1-2 share task 1 at x 0.3; 3 stands alone.
   const WdpProblem p{4, 3, {{0, {0}, 1.0}, {1, {0, 1}, 1.0}, {2, {1}, 1.0}, {3, {2}, 1.0}}};
