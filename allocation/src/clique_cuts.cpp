@@ -14,13 +14,7 @@ namespace {
 constexpr double kPositive = 1e-6;  // x above this counts as used by the LP
 
 bool conflict(const ColumnPool& pool, int a, int b) {
-  if (pool.agent[static_cast<std::size_t>(a)] == pool.agent[static_cast<std::size_t>(b)]) return true;
-  const std::uint64_t* ma = pool.mask(a);
-  const std::uint64_t* mb = pool.mask(b);
-  for (int w = 0; w < pool.words; ++w) {
-    if (ma[w] & mb[w]) return true;
-  }
-  return false;
+  return pool.agent[static_cast<std::size_t>(a)] == pool.agent[static_cast<std::size_t>(b)] || pool.overlap(a, b);
 }
 
 bool conflicts_with_all(const ColumnPool& pool, int c, const std::vector<int>& clique) {

@@ -22,15 +22,6 @@ constexpr double kInLp = 1e-6;     // x above this: the column is in the LP's so
 constexpr double kAttract = 1e-9;  // a group packing joins when its reduced value is above this
 constexpr double kWorth = 0.0;     // columns priced above this take part in a group search
 
-bool share_a_row(const ColumnPool& pool, int a, int b) {
-  const std::uint64_t* ma = pool.mask(a);
-  const std::uint64_t* mb = pool.mask(b);
-  for (int w = 0; w < pool.words; ++w) {
-    if (ma[w] & mb[w]) return true;
-  }
-  return false;
-}
-
 /// The best packing of one group at reduced values `r`, by depth-first search.
 class GroupSearch {
  public:
@@ -225,8 +216,7 @@ std::vector<std::vector<int>> conflict_groups(const ColumnPool& pool, const std:
       double weight = 0.0;
       for (int i : in_lp[a]) {
         for (int j : in_lp[b]) {
-          if (share_a_row(pool, i, j))
-            weight += std::min(x[static_cast<std::size_t>(i)], x[static_cast<std::size_t>(j)]);
+          if (pool.overlap(i, j)) weight += std::min(x[static_cast<std::size_t>(i)], x[static_cast<std::size_t>(j)]);
         }
       }
       if (weight > 0.0) pairs.emplace_back(-weight, static_cast<int>(a), static_cast<int>(b));

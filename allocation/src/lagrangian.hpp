@@ -35,6 +35,15 @@ struct ColumnPool {
   const std::uint64_t* mask(int c) const {
     return &masks[static_cast<std::size_t>(c) * static_cast<std::size_t>(words)];
   }
+  /// True when pool columns a and b hold a task (or row) in common.
+  bool overlap(int a, int b) const {
+    const std::uint64_t* ma = mask(a);
+    const std::uint64_t* mb = mask(b);
+    for (int w = 0; w < words; ++w) {
+      if (ma[w] & mb[w]) return true;
+    }
+    return false;
+  }
 };
 
 /// The pool of the given problem columns (indices increasing).
