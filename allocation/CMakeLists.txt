@@ -16,6 +16,7 @@ add_library(mrta_allocation
   src/local_search.cpp
   src/cluster_search.cpp
   src/group_bound.cpp
+  src/group_search.cpp
   src/column_reduction.cpp
   src/memo_table.cpp
   # bidders

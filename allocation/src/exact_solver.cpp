@@ -51,11 +51,16 @@ constexpr LpDef kRootLp{100000, 10, 1500, CliqueDef{0.02, 100, 300}, true};  // 
 constexpr int kImprovePasses = 20;                                           // local search sweeps over the agents
 constexpr int kImproveCandidates = 30;                                       // columns tried per agent and sweep
 constexpr DescentDef kNodeDescent{30, 3};
-constexpr ClusterDef kClusters{8, 1000};         // cluster moves (cluster_search.hpp), on rounds of more agents
-constexpr double kClusterShare = 0.5;            // of the budget past the plain search, for cluster moves
-constexpr double kClusterGap = 0.005;            // ... when the root's relative gap is above this
-constexpr GroupBoundDef kGroups{8, 200};         // the group bound (group_bound.hpp), after the moves,
-constexpr std::int64_t kGroupMinBudget = 10000;  // ... when at least this much budget is left
+constexpr ClusterDef kClusters{8, 1000};  // cluster moves (cluster_search.hpp), on rounds of more agents
+constexpr double kClusterGap = 0.005;     // ... when the root's relative gap is above this
+// How such rounds share the budget past the plain search: the priced search, the moves, and
+// what is left for the group bound (group_bound.hpp), when the round has few enough agents
+// for it (docs/performance.md); without it the moves take all but the priced search's share.
+constexpr double kPricedShare = 0.05;
+constexpr double kClusterShare = 0.25;
+constexpr int kGroupMaxAgents = 32;
+constexpr GroupBoundDef kGroups{8, 200, 1000, 0.5};
+constexpr std::int64_t kGroupMinBudget = 10000;  // the group bound runs when at least this much budget is left
 
 /// Task prices of one subtree and what follows from them.
 struct Pricing {
@@ -391,7 +396,9 @@ SolveResult ExactSolver::solve(const WdpProblem& problem) {
     // The root runs even when no budget is left for a second search: its bound (and its
     // incumbents) are what an exhausted budget reports. Past it the search works on the pool
     // with the LP's cuts as rows: the same columns and packings, tighter bounds.
-    lp = solve_lp_relaxation(pool, kRootLp);
+    LpDef root_lp = kRootLp;
+    if (!root_cuts_) root_lp.cut_passes = 0;
+    lp = solve_lp_relaxation(pool, root_lp);
     const ColumnPool& rows = lp->solved ? lp->pool : pool;
     priced.emplace(rows, deadline);
     priced->continue_from(search);
@@ -404,12 +411,14 @@ SolveResult ExactSolver::solve(const WdpProblem& problem) {
     // (docs/performance.md).
     const std::int64_t past_plain = std::max<std::int64_t>(limit - kPlainBudget, 0);
     const bool moves = pool.agents > kClusters.agents && bound > 0.0 && (bound - priced->best()) / bound > kClusterGap;
-    const std::int64_t cluster_budget =
-        moves ? static_cast<std::int64_t>(static_cast<double>(past_plain) * kClusterShare) : 0;
+    const bool groups_run = moves && lp->solved && pool.agents <= kGroupMaxAgents;
+    auto share = [&](double part) { return static_cast<std::int64_t>(static_cast<double>(past_plain) * part); };
+    const std::int64_t priced_budget = moves ? kPlainBudget + share(kPricedShare) : limit;
+    const std::int64_t cluster_budget = !moves ? 0 : share(groups_run ? kClusterShare : 1.0 - kPricedShare);
     if (limit > kPlainBudget) {
       priced->set_root_prices(std::move(root.prices));
       priced->enable_repricing();
-      done = priced->run(limit - cluster_budget);
+      done = priced->run(priced_budget);
       bound = std::min(bound, priced->open_bound());
     }
     if (!done && cluster_budget > 0) {
@@ -418,7 +427,7 @@ SolveResult ExactSolver::solve(const WdpProblem& problem) {
         if (deadline.at)
           def.time_limit_ms = std::max(
               1e-3, std::chrono::duration<double, std::milli>(*deadline.at - std::chrono::steady_clock::now()).count());
-        return ExactSolver(def).solve(round);
+        return ExactSolver(def, false).solve(round);
       };
       const ClusterResult moved = improve_by_clusters(pool, priced->best_choice(), kClusters, cluster_budget, sub,
                                                       [&] { return deadline.passed(); });
@@ -429,12 +438,19 @@ SolveResult ExactSolver::solve(const WdpProblem& problem) {
     // What is left of the budget goes to a bound exact within groups of agents: past the
     // root, nothing else lowers the bound of such rounds.
     const std::int64_t left = limit - priced->nodes() - extra_work;
-    if (!done && moves && lp->solved && left >= kGroupMinBudget) {
+    if (!done && groups_run && left >= kGroupMinBudget) {
       const GroupBound groups =
-          group_bound(rows, lp->x, priced->best_choice(), kGroups, left, [&] { return deadline.passed(); });
+          group_bound(rows, lp->x, lp->prices, priced->best_choice(), kGroups, left, [&] { return deadline.passed(); });
       extra_work += groups.work;
       priced->offer(groups.packing);
       bound = std::min(bound, groups.bound);
+    }
+    // Whatever the moves and the group bound left goes back to the priced search, which
+    // starts again from the root with their incumbent (rounds of a dozen agents are often
+    // proved this way).
+    if (!done && moves && limit - extra_work > priced->nodes() && bound > priced->best() + kTolerance) {
+      done = priced->run(limit - extra_work);
+      bound = std::min(bound, priced->open_bound());
     }
   }
   for (int c : last->best_choice()) result.chosen.push_back(pool.original[static_cast<std::size_t>(c)]);

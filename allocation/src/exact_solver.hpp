@@ -10,13 +10,15 @@ namespace mrta::allocation {
 /// rows, so that remaining agents competing for the same tasks are not all counted in full.
 class ExactSolver : public WinnerSolver {
  public:
-  /// A solver with the given node limit.
-  explicit ExactSolver(const SolverDef& def) : def_(def) {}
+  /// A solver with the given node limit. Without `root_cuts` its root LP runs no clique
+  /// passes: a cheaper root for sub-rounds that want a packing more than a bound.
+  explicit ExactSolver(const SolverDef& def, bool root_cuts = true) : def_(def), root_cuts_(root_cuts) {}
   SolveResult solve(const WdpProblem& problem) override;
   std::string name() const override { return "exact"; }
 
  private:
   SolverDef def_;
+  bool root_cuts_ = true;
 };
 
 }  // namespace mrta::allocation

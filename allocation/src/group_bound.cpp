@@ -5,6 +5,8 @@
 // duals, clipped at 0 (any prices >= 0 give a valid bound; the master only proposes them).
 #include "group_bound.hpp"
 
+#include "group_search.hpp"
+
 #include <ClpSimplex.hpp>
 #include <CoinError.hpp>
 
@@ -20,118 +22,6 @@ namespace {
 
 constexpr double kInLp = 1e-6;     // x above this: the column is in the LP's solution
 constexpr double kAttract = 1e-9;  // a group packing joins when its reduced value is above this
-constexpr double kWorth = 0.0;     // columns priced above this take part in a group search
-
-/// The best packing of one group at reduced values `r`, by depth-first search.
-class GroupSearch {
- public:
-  struct Result {
-    double best = 0.0;         ///< value at r of the best packing found
-    std::vector<int> packing;  ///< its pool columns
-    double upper = 0.0;        ///< a bound on the group's best packing at r
-    std::int64_t nodes = 0;
-    bool complete = false;
-  };
-
-  GroupSearch(const ColumnPool& pool, const std::vector<int>& agents, const std::vector<double>& r)
-      : pool_(pool), r_(r), used_(static_cast<std::size_t>(pool.words), 0) {
-    for (int a : agents) {
-      std::vector<int> list;
-      for (int c : pool.by_agent[static_cast<std::size_t>(a)]) {
-        if (r[static_cast<std::size_t>(c)] > kWorth) list.push_back(c);
-      }
-      std::stable_sort(list.begin(), list.end(),
-                       [&](int x, int y) { return r[static_cast<std::size_t>(x)] > r[static_cast<std::size_t>(y)]; });
-      if (!list.empty()) lists_.push_back(std::move(list));
-    }
-    // Agents with the most to gain first (ties: the order given).
-    std::stable_sort(lists_.begin(), lists_.end(), [&](const auto& x, const auto& y) {
-      return r[static_cast<std::size_t>(x.front())] > r[static_cast<std::size_t>(y.front())];
-    });
-  }
-
-  /// Searches with at most `cap` nodes, starting from the packing `start` (its columns worth
-  /// more than 0 at r) as the one to beat; `out_of_time()` is checked every 1024 nodes.
-  Result run(const std::vector<int>& start, std::int64_t cap, const std::function<bool()>& out_of_time) {
-    out_of_time_ = &out_of_time;
-    Result out;
-    for (const auto& list : lists_) out.upper += r_[static_cast<std::size_t>(list.front())];
-    for (int c : start) {
-      if (r_[static_cast<std::size_t>(c)] > kWorth) {
-        best_ += r_[static_cast<std::size_t>(c)];
-        best_packing_.push_back(c);
-      }
-    }
-    cap_ = cap;
-    dfs(0, 0.0);
-    out.best = best_;
-    out.packing = best_packing_;
-    out.nodes = nodes_;
-    out.complete = !stopped_;
-    if (out.complete) out.upper = best_;
-    return out;
-  }
-
- private:
-  bool fits(int c) const {
-    const std::uint64_t* mask = pool_.mask(c);
-    for (std::size_t w = 0; w < used_.size(); ++w) {
-      if (mask[w] & used_[w]) return false;
-    }
-    return true;
-  }
-  void flip(int c) {
-    const std::uint64_t* mask = pool_.mask(c);
-    for (std::size_t w = 0; w < used_.size(); ++w) used_[w] ^= mask[w];
-  }
-  double best_fitting(std::size_t k) const {
-    for (int c : lists_[k]) {
-      if (fits(c)) return r_[static_cast<std::size_t>(c)];
-    }
-    return 0.0;
-  }
-
-  void dfs(std::size_t level, double gained) {
-    if (stopped_) return;
-    if (++nodes_ > cap_ || ((nodes_ & 1023) == 0 && (*out_of_time_)())) {
-      stopped_ = true;
-      return;
-    }
-    if (level == lists_.size()) {
-      if (gained > best_) {
-        best_ = gained;
-        best_packing_ = stack_;
-      }
-      return;
-    }
-    double rest = 0.0;  // the agents after this one, each at its best fitting column
-    for (std::size_t k = level + 1; k < lists_.size(); ++k) rest += best_fitting(k);
-    for (int c : lists_[level]) {
-      const double v = r_[static_cast<std::size_t>(c)];
-      if (gained + v + rest <= best_) break;  // the list is sorted: no later column does better
-      if (!fits(c)) continue;
-      flip(c);
-      stack_.push_back(c);
-      dfs(level + 1, gained + v);
-      stack_.pop_back();
-      flip(c);
-      if (stopped_) return;
-    }
-    if (gained + rest > best_) dfs(level + 1, gained);
-  }
-
-  const ColumnPool& pool_;
-  const std::vector<double>& r_;
-  std::vector<std::vector<int>> lists_;  // per agent with a column worth more than 0
-  std::vector<std::uint64_t> used_;
-  std::vector<int> stack_;
-  double best_ = 0.0;
-  std::vector<int> best_packing_;
-  std::int64_t nodes_ = 0;
-  std::int64_t cap_ = 0;
-  bool stopped_ = false;
-  const std::function<bool()>* out_of_time_ = nullptr;
-};
 
 /// The master LP over group packings.
 class GroupMaster {
@@ -249,8 +139,9 @@ std::vector<std::vector<int>> conflict_groups(const ColumnPool& pool, const std:
   return out;
 }
 
-GroupBound group_bound(const ColumnPool& pool, const std::vector<double>& x, const std::vector<int>& incumbent,
-                       const GroupBoundDef& def, std::int64_t budget, const std::function<bool()>& out_of_time) {
+GroupBound group_bound(const ColumnPool& pool, const std::vector<double>& x, const std::vector<double>& start,
+                       const std::vector<int>& incumbent, const GroupBoundDef& def, std::int64_t budget,
+                       const std::function<bool()>& out_of_time) {
   GroupBound out;
   out.bound = std::numeric_limits<double>::infinity();
   out.packing = incumbent;
@@ -289,32 +180,80 @@ GroupBound group_bound(const ColumnPool& pool, const std::vector<double>& x, con
     }
     for (int g = 0; g < count; ++g) master.add(g, held[static_cast<std::size_t>(g)]);
     std::vector<double> r(pool.value.size());
-    for (int it = 0; it < def.iterations && out.work < budget && !out_of_time(); ++it) {
-      if (!master.solve()) break;
-      ++out.iterations;
-      const std::vector<double> p = master.prices();
+    std::vector<std::vector<std::vector<int>>> better(static_cast<std::size_t>(count));
+    // U at prices p, with each group's search given at most `cap` nodes; the groups' best
+    // packings end up in `held`, the packings their searches improved on the way in `better`.
+    auto evaluate = [&](const std::vector<double>& p, std::int64_t cap, bool& exact) {
       for (std::size_t c = 0; c < r.size(); ++c) {
         r[c] = pool.value[c];
         for (int t : pool.tasks_of(static_cast<int>(c))) r[c] -= p[static_cast<std::size_t>(t)];
       }
       double bound = std::accumulate(p.begin(), p.end(), 0.0);
-      bool exact = true, added = false;
+      exact = true;
       for (int g = 0; g < count; ++g) {
-        GroupSearch search(pool, groups[static_cast<std::size_t>(g)], r);
-        const GroupSearch::Result found =
-            search.run(held[static_cast<std::size_t>(g)], std::max<std::int64_t>(budget - out.work, 0), out_of_time);
+        const auto k = static_cast<std::size_t>(g);
+        GroupSearchResult found = search_group(
+            pool, groups[k], r, held[k], std::min(cap, std::max<std::int64_t>(budget - out.work, 0)), out_of_time);
         out.work += found.nodes;
         bound += found.upper;
         exact = exact && found.complete;
-        held[static_cast<std::size_t>(g)] = found.packing;
-        if (found.best > master.group_price(g) + kAttract) added = master.add(g, found.packing) || added;
+        held[k] = std::move(found.packing);
+        better[k] = std::move(found.better);
       }
-      out.bound = std::min(out.bound, bound);
+      return bound;
+    };
+    // Adds the packings of the last evaluation that the master's prices `dual` find attractive.
+    auto add_attractive = [&](const std::vector<double>& dual) {
+      bool added = false;
+      auto consider = [&](int g, const std::vector<int>& packing) {
+        double value = 0.0;
+        for (int c : packing) {
+          value += pool.value[static_cast<std::size_t>(c)];
+          for (int t : pool.tasks_of(c)) value -= dual[static_cast<std::size_t>(t)];
+        }
+        if (value > master.group_price(g) + kAttract) added = master.add(g, packing) || added;
+      };
+      for (int g = 0; g < count; ++g) {
+        consider(g, held[static_cast<std::size_t>(g)]);
+        for (const auto& packing : better[static_cast<std::size_t>(g)]) consider(g, packing);
+      }
+      return added;
+    };
+    std::vector<double> centre;  // the prices of the lowest U so far
+    if (start.size() == static_cast<std::size_t>(pool.tasks)) {
+      bool exact = true;
+      out.bound = evaluate(start, budget, exact);
+      centre = start;
+      for (int g = 0; g < count; ++g) master.add(g, held[static_cast<std::size_t>(g)]);
+      offer(held);
+    }
+    bool heuristic = def.heuristic_cap > 0;
+    bool smooth = !centre.empty();
+    for (int it = 0; it < def.iterations && out.work < budget && !out_of_time(); ++it) {
+      if (!master.solve()) break;
+      ++out.iterations;
+      const std::vector<double> dual = master.prices();
+      std::vector<double> p = dual;
+      if (smooth) {
+        for (std::size_t t = 0; t < p.size(); ++t) p[t] = def.smoothing * centre[t] + (1.0 - def.smoothing) * dual[t];
+      }
+      bool exact = true;
+      const double bound = evaluate(p, heuristic ? def.heuristic_cap : budget, exact);
+      if (bound < out.bound) {
+        out.bound = bound;
+        centre = p;
+      }
       // Packings: the master's solution rounded, and the groups' best packings at these
       // prices together, each when no row between groups is taken twice.
       offer(master.rounded(count));
       offer(held);
-      if (!added) {
+      if (add_attractive(dual)) {
+        smooth = !centre.empty();
+      } else if (heuristic && !exact) {
+        heuristic = false;  // the short searches found nothing more: search in full from now on
+      } else if (smooth) {
+        smooth = false;  // the smoothed prices priced nothing in: try the master's own
+      } else {
         out.converged = exact;
         break;
       }

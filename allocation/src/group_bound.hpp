@@ -11,7 +11,12 @@
 // Lagrangian bound of lagrangian.hpp; larger groups see conflicts that the LP can split
 // fractionally (in a crowded corner the LP shares tasks between agents in ways no packing
 // can). The prices come from column generation: a master LP over whole-group packings (Clp),
-// priced by a depth-first search of each group.
+// priced by a depth-first search of each group (group_search.hpp). It starts at given prices
+// (the root LP's duals: U is then the LP bound, and the groups' best packings there seed the
+// master); while short searches still find packings the master wants, the searches stay short
+// (their U is loose, the columns are what counts); past that every search runs in full, at
+// prices smoothed towards those of the lowest U so far (Wentges), and at the master's own
+// prices once the smoothed ones bring nothing in.
 #include "lagrangian.hpp"
 
 #include <cstdint>
@@ -22,8 +27,10 @@ namespace mrta::allocation {
 
 /// Settings of the bound.
 struct GroupBoundDef {
-  int max_group = 8;     ///< agents per group at most
-  int iterations = 200;  ///< rounds of column generation at most
+  int max_group = 8;               ///< agents per group at most
+  int iterations = 200;            ///< rounds of column generation at most
+  std::int64_t heuristic_cap = 0;  ///< nodes of each group search while searches are short (0: never short)
+  double smoothing = 0.0;          ///< weight of the lowest U's prices in the prices searched, in [0, 1)
 };
 
 /// What the bound found.
@@ -42,12 +49,13 @@ struct GroupBound {
 /// their first agent.
 std::vector<std::vector<int>> conflict_groups(const ColumnPool& pool, const std::vector<double>& x, int max_group);
 
-/// The bound over `pool` (its tasks and cut rows alike), starting from the LP solution `x`
-/// and the packing `incumbent`; the group searches spend at most `budget` nodes in all and
-/// check `out_of_time()` every 1024 nodes (a search stopped by it counts as out of nodes;
-/// an exception from it, a stop request, propagates). A search that runs out of nodes bounds its
-/// group by the sum of its agents' best reduced values instead. Deterministic.
-GroupBound group_bound(const ColumnPool& pool, const std::vector<double>& x, const std::vector<int>& incumbent,
-                       const GroupBoundDef& def, std::int64_t budget, const std::function<bool()>& out_of_time);
+/// The bound over `pool` (its tasks and cut rows alike), starting from the LP solution `x`,
+/// its prices `start` (one per pool row; any other size: none) and the packing `incumbent`; the group searches spend at
+/// most `budget` nodes in all and check `out_of_time()` every 1024 nodes (a search stopped by it counts as out of
+/// nodes; an exception from it, a stop request, propagates). A search that runs out of nodes bounds its group by the
+/// sum of its agents' best reduced values instead. Deterministic.
+GroupBound group_bound(const ColumnPool& pool, const std::vector<double>& x, const std::vector<double>& start,
+                       const std::vector<int>& incumbent, const GroupBoundDef& def, std::int64_t budget,
+                       const std::function<bool()>& out_of_time);
 
 }  // namespace mrta::allocation

@@ -35,18 +35,18 @@ TEST(GroupBound, ClosesOddCyclesThatTheLpSplits) {
   const ColumnPool pool = fixtures::pool_of_all(p);
   const std::vector<double> half(pool.value.size(), 0.5);
   EXPECT_EQ(conflict_groups(pool, half, 8), (std::vector<std::vector<int>>{{0, 1, 2, 3, 4}, {5, 6, 7, 8, 9}}));
-  const GroupBound g = group_bound(pool, half, {}, GroupBoundDef{8, 200}, 1000000, kNoDeadline);
+  const GroupBound g = group_bound(pool, half, {}, {}, GroupBoundDef{8, 200}, 1000000, kNoDeadline);
   EXPECT_TRUE(g.converged);
   EXPECT_NEAR(g.bound, 40.0, 1e-9);
   EXPECT_TRUE(is_packing(p, g.packing));
   EXPECT_NEAR(packing_value(p, g.packing), 40.0, 1e-9);
   EXPECT_GT(g.work, 0);
   // Groups of two cannot see a cycle: their bound stays above the optimum.
-  const GroupBound pairs = group_bound(pool, half, {}, GroupBoundDef{2, 200}, 1000000, kNoDeadline);
+  const GroupBound pairs = group_bound(pool, half, {}, {}, GroupBoundDef{2, 200}, 1000000, kNoDeadline);
   EXPECT_GT(pairs.bound, 40.0 + 1e-6);
   EXPECT_LE(pairs.bound, 50.0 + 1e-9);
   // No budget: no search, no bound.
-  const GroupBound none = group_bound(pool, half, {}, GroupBoundDef{8, 200}, 0, kNoDeadline);
+  const GroupBound none = group_bound(pool, half, {}, {}, GroupBoundDef{8, 200}, 0, kNoDeadline);
   EXPECT_EQ(none.work, 0);
   EXPECT_EQ(none.bound, std::numeric_limits<double>::infinity());
 }
@@ -57,11 +57,11 @@ TEST(GroupBound, StopsAtTheDeadlineWithAValidBound) {
   const WdpProblem p = two_five_cycles();
   const ColumnPool pool = fixtures::pool_of_all(p);
   const std::vector<double> half(pool.value.size(), 0.5);
-  const GroupBound at_once = group_bound(pool, half, {}, GroupBoundDef{8, 200}, 1000000, [] { return true; });
+  const GroupBound at_once = group_bound(pool, half, {}, {}, GroupBoundDef{8, 200}, 1000000, [] { return true; });
   EXPECT_EQ(at_once.iterations, 0);
   EXPECT_EQ(at_once.work, 0);
   int calls = 0;
-  const GroupBound later = group_bound(pool, half, {}, GroupBoundDef{8, 200}, 1000000, [&] { return ++calls > 1; });
+  const GroupBound later = group_bound(pool, half, {}, {}, GroupBoundDef{8, 200}, 1000000, [&] { return ++calls > 1; });
   EXPECT_EQ(later.iterations, 1);
   EXPECT_GE(later.bound, 40.0 - 1e-9);
   EXPECT_FALSE(later.converged);
@@ -89,29 +89,38 @@ TEST(GroupBound, NeverBelowTheOptimumAndExactForOneGroup) {
     const ColumnPool pool = fixtures::pool_of_all(p);
     std::vector<double> x(pool.value.size());
     for (double& v : x) v = static_cast<double>(rng.below(4)) / 4.0;
+    // Any prices >= 0 may start it.
+    std::vector<double> start(static_cast<std::size_t>(pool.tasks));
+    for (double& v : start) v = static_cast<double>(rng.below(40)) / 4.0;
     for (int group : {1, 2, agents}) {
       for (std::int64_t budget : {1, 5, 50, 100000}) {
-        const GroupBound g = group_bound(pool, x, {}, GroupBoundDef{group, 200}, budget, kNoDeadline);
-        EXPECT_GE(g.bound, optimum - 1e-9) << "instance " << i << " group " << group << " budget " << budget;
-        EXPECT_TRUE(is_packing(p, g.packing)) << "instance " << i;
-        EXPECT_LE(packing_value(p, g.packing), optimum + 1e-9) << "instance " << i;
+        for (const GroupBoundDef& def : {GroupBoundDef{group, 200}, GroupBoundDef{group, 200, 3, 0.5}}) {
+          for (const std::vector<double>& from : {std::vector<double>{}, start}) {
+            const GroupBound g = group_bound(pool, x, from, {}, def, budget, kNoDeadline);
+            EXPECT_GE(g.bound, optimum - 1e-9) << "instance " << i << " group " << group << " budget " << budget;
+            EXPECT_TRUE(is_packing(p, g.packing)) << "instance " << i;
+            EXPECT_LE(packing_value(p, g.packing), optimum + 1e-9) << "instance " << i;
+          }
+        }
       }
     }
     // With every column in x, agents that could conflict share a group: groups are the
     // components of the conflict graph, which decompose the round exactly.
     const std::vector<double> all(pool.value.size(), 1.0);
-    const GroupBound whole = group_bound(pool, all, {}, GroupBoundDef{agents, 500}, 10000000, kNoDeadline);
-    EXPECT_TRUE(whole.converged) << "instance " << i;
-    EXPECT_NEAR(whole.bound, optimum, 1e-6) << "instance " << i;
-    EXPECT_NEAR(packing_value(p, whole.packing), optimum, 1e-6) << "instance " << i;
+    for (const GroupBoundDef& def : {GroupBoundDef{agents, 500}, GroupBoundDef{agents, 500, 3, 0.5}}) {
+      const GroupBound whole = group_bound(pool, all, start, {}, def, 10000000, kNoDeadline);
+      EXPECT_TRUE(whole.converged) << "instance " << i;
+      EXPECT_NEAR(whole.bound, optimum, 1e-6) << "instance " << i;
+      EXPECT_NEAR(packing_value(p, whole.packing), optimum, 1e-6) << "instance " << i;
+    }
   }
 }
 
 // Through the exact solver: four seven-cycles of agents (agent i of a cycle bids on its tasks
 // {i, i+1} and, for less, on {i} alone). The LP splits every cycle, the 28 agents are too
-// many for the search to finish in half the budget, and cluster moves end early (each
-// agent's related agents are its two neighbours); what is left goes to the group bound,
-// which is exact on every cycle (groups of 7), so the round ends proved optimal.
+// many for the search to finish in its share of the budget, and cluster moves end early
+// (each agent's related agents are its two neighbours); what is left goes to the group
+// bound, which is exact on every cycle (groups of 7), so the round ends proved optimal.
 TEST(GroupBound, ProvesTheExactSolversRoundWhenTheLpCannot) {
   Rng rng(7);
   WdpProblem p{28, 28, {}};
@@ -133,12 +142,17 @@ TEST(GroupBound, ProvesTheExactSolversRoundWhenTheLpCannot) {
   EXPECT_EQ(r.status, SolveStatus::Optimal);
   EXPECT_NEAR(r.objective, optimum, 1e-9);
   EXPECT_NEAR(r.bound, optimum, 1e-6);
-  EXPECT_GT(r.nodes, budget / 2);  // the search alone did not finish: the group bound proved it
   EXPECT_LE(r.nodes, budget + 2);
-  // With too little budget left for the group bound the bound stays above the optimum.
+  // With too little budget left for the group bound (10000 nodes) the round stays unproved,
+  // with twice that it is proved in a fraction of the nodes: the group bound proved it.
   const SolveResult small = make_solver("exact", SolverDef{.budget = 10000, .stop = {}})->solve(p);
-  EXPECT_GE(small.bound, optimum - 1e-9);
+  EXPECT_EQ(small.status, SolveStatus::Feasible);
+  EXPECT_GT(small.bound, optimum + 1e-6);
   EXPECT_LE(small.objective, optimum + 1e-9);
+  const SolveResult enough = make_solver("exact", SolverDef{.budget = 20000, .stop = {}})->solve(p);
+  EXPECT_EQ(enough.status, SolveStatus::Optimal);
+  EXPECT_NEAR(enough.bound, optimum, 1e-6);
+  EXPECT_LT(enough.nodes, small.nodes);
 }
 
 }  // namespace

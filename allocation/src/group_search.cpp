@@ -1,0 +1,199 @@
+// The group search (group_search.hpp).
+#include "group_search.hpp"
+
+#include "memo_table.hpp"
+
+#include <algorithm>
+
+namespace mrta::allocation {
+
+namespace {
+
+constexpr std::size_t kBetterKept = 16;  // improving packings reported, the last ones
+
+class GroupSearch {
+ public:
+  GroupSearch(const ColumnPool& pool, const std::vector<int>& agents, const std::vector<double>& value)
+      : pool_(pool), v_(value), used_(static_cast<std::size_t>(pool.words), 0), key_(used_.size()), memo_(pool.words) {
+    for (int a : agents) {
+      std::vector<int> list;
+      for (int c : pool.by_agent[static_cast<std::size_t>(a)]) {
+        if (value[static_cast<std::size_t>(c)] > 0.0) list.push_back(c);
+      }
+      std::stable_sort(list.begin(), list.end(), [&](int x, int y) {
+        return value[static_cast<std::size_t>(x)] > value[static_cast<std::size_t>(y)];
+      });
+      if (!list.empty()) lists_.push_back(std::move(list));
+    }
+    std::stable_sort(lists_.begin(), lists_.end(), [](const auto& x, const auto& y) { return x.size() < y.size(); });
+    const std::size_t n = lists_.size();
+    top_.assign(n, -1);
+    top_value_.assign(n, 0.0);
+    next_value_.assign(n, 0.0);
+    paired_.assign(n, 0);
+    reach_.assign(n + 1, std::vector<std::uint64_t>(used_.size(), 0));
+    for (std::size_t k = n; k-- > 0;) {
+      reach_[k] = reach_[k + 1];
+      for (int c : lists_[k]) {
+        const std::uint64_t* mask = pool.mask(c);
+        for (std::size_t w = 0; w < used_.size(); ++w) reach_[k][w] |= mask[w];
+      }
+    }
+  }
+
+  GroupSearchResult run(const std::vector<int>& start, std::int64_t cap, const std::function<bool()>& out_of_time) {
+    out_of_time_ = &out_of_time;
+    GroupSearchResult out;
+    for (const auto& list : lists_) out.upper += v_[static_cast<std::size_t>(list.front())];
+    for (int c : start) {
+      if (v_[static_cast<std::size_t>(c)] > 0.0) {
+        best_ += v_[static_cast<std::size_t>(c)];
+        best_packing_.push_back(c);
+      }
+    }
+    cap_ = cap;
+    dfs(0, 0.0);
+    out.best = best_;
+    out.packing = best_packing_;
+    out.nodes = nodes_;
+    out.complete = !stopped_;
+    if (out.complete) out.upper = best_;
+    out.better = std::move(better_);
+    return out;
+  }
+
+ private:
+  bool fits(int c) const {
+    const std::uint64_t* mask = pool_.mask(c);
+    for (std::size_t w = 0; w < used_.size(); ++w) {
+      if (mask[w] & used_[w]) return false;
+    }
+    return true;
+  }
+  void flip(int c) {
+    const std::uint64_t* mask = pool_.mask(c);
+    for (std::size_t w = 0; w < used_.size(); ++w) used_[w] ^= mask[w];
+  }
+  void set_key(std::size_t level) {
+    for (std::size_t w = 0; w < used_.size(); ++w) key_[w] = used_[w] & reach_[level][w];
+  }
+  void improve(double value, const std::vector<int>& packing) {
+    best_ = value;
+    best_packing_ = packing;
+    if (better_.size() == kBetterKept) better_.erase(better_.begin());
+    better_.push_back(packing);
+  }
+
+  void dfs(std::size_t level, double gained) {
+    if (stopped_) return;
+    if (++nodes_ > cap_ || ((nodes_ & 1023) == 0 && (*out_of_time_)())) {
+      stopped_ = true;
+      return;
+    }
+    if (level == lists_.size()) {
+      if (gained > best_) improve(gained, stack_);
+      return;
+    }
+    const bool memo = level > 0 && level + 1 < lists_.size();
+    if (memo) {
+      set_key(level);
+      if (gained + memo_.find(level, key_) <= best_) return;
+    }
+    expand(level, gained);
+    // A finished subtree found nothing above best_: its completions are worth <= best_ - gained.
+    if (memo && !stopped_) {
+      set_key(level);
+      memo_.store(level, key_, best_ - gained);
+    }
+  }
+
+  void expand(std::size_t level, double gained) {
+    // Each agent from this level on at its best fitting column, and the value of its next.
+    const std::size_t n = lists_.size();
+    for (std::size_t k = level; k < n; ++k) {
+      top_[k] = -1;
+      top_value_[k] = next_value_[k] = 0.0;
+      for (int c : lists_[k]) {
+        if (!fits(c)) continue;
+        if (top_[k] >= 0) {
+          next_value_[k] = v_[static_cast<std::size_t>(c)];
+          break;
+        }
+        top_[k] = c;
+        top_value_[k] = v_[static_cast<std::size_t>(c)];
+      }
+    }
+    bool disjoint = true;
+    for (std::size_t a = level; a < n && disjoint; ++a) {
+      for (std::size_t b = a + 1; b < n && disjoint; ++b)
+        disjoint = top_[a] < 0 || top_[b] < 0 || !pool_.overlap(top_[a], top_[b]);
+    }
+    if (disjoint) {
+      double total = gained;
+      for (std::size_t k = level; k < n; ++k) total += top_value_[k];
+      if (total > best_) {
+        std::vector<int> packing = stack_;
+        for (std::size_t k = level; k < n; ++k)
+          if (top_[k] >= 0) packing.push_back(top_[k]);
+        improve(total, packing);
+      }
+      return;
+    }
+    // The agents after this one; pairs matched greedily, each agent in one pair at most.
+    double rest = 0.0;
+    for (std::size_t k = level + 1; k < n; ++k) {
+      rest += top_value_[k];
+      paired_[k] = top_[k] < 0;
+    }
+    for (std::size_t a = level + 1; a < n; ++a) {
+      if (paired_[a]) continue;
+      for (std::size_t b = a + 1; b < n; ++b) {
+        if (paired_[b] || !pool_.overlap(top_[a], top_[b])) continue;
+        rest -= std::min(top_value_[a] - next_value_[a], top_value_[b] - next_value_[b]);
+        paired_[a] = paired_[b] = true;
+        break;
+      }
+    }
+    for (int c : lists_[level]) {
+      const double v = v_[static_cast<std::size_t>(c)];
+      if (gained + v + rest <= best_) break;  // the list is sorted: no later column does better
+      if (!fits(c)) continue;
+      flip(c);
+      stack_.push_back(c);
+      dfs(level + 1, gained + v);
+      stack_.pop_back();
+      flip(c);
+      if (stopped_) return;
+    }
+    if (gained + rest > best_) dfs(level + 1, gained);
+  }
+
+  const ColumnPool& pool_;
+  const std::vector<double>& v_;
+  std::vector<std::vector<int>> lists_;  // per agent with a column worth more than 0
+  std::vector<std::uint64_t> used_;
+  std::vector<std::uint64_t> key_;                 // scratch: used_ within reach_ of a level
+  std::vector<std::vector<std::uint64_t>> reach_;  // per level: the tasks its agent and later ones can take
+  MemoTable memo_;
+  std::vector<int> top_;                        // per level, scratch of expand(): best fitting column
+  std::vector<double> top_value_, next_value_;  // ... its value and that of the next fitting one
+  std::vector<char> paired_;
+  std::vector<int> stack_;
+  double best_ = 0.0;
+  std::vector<int> best_packing_;
+  std::vector<std::vector<int>> better_;
+  std::int64_t nodes_ = 0;
+  std::int64_t cap_ = 0;
+  bool stopped_ = false;
+  const std::function<bool()>* out_of_time_ = nullptr;
+};
+
+}  // namespace
+
+GroupSearchResult search_group(const ColumnPool& pool, const std::vector<int>& agents, const std::vector<double>& value,
+                               const std::vector<int>& start, std::int64_t cap,
+                               const std::function<bool()>& out_of_time) {
+  return GroupSearch(pool, agents, value).run(start, cap, out_of_time);
+}
+
+}  // namespace mrta::allocation
