@@ -25,8 +25,6 @@ SubSolve exact_sub() {
   };
 }
 
-const auto kNever = [] { return false; };
-
 // Tasks 0-5 in a chain. Agent 0: {1,2} 10 (col 0), {2,3} 9 (col 1); agent 1: {3,4} 10 (col 2),
 // {4,5} 9 (col 3); agent 2: {0,1} 10 (col 4). Held: agent 0 {1,2}, agent 1 {3,4}, agent 2
 // idle (20). The optimum (28) shifts all three: {0,1}, {2,3}, {4,5}. Giving agent 2 its bundle
@@ -41,14 +39,15 @@ TEST(ClusterSearch, ShiftsAChainThatOneAgentMovesCannot) {
   const ColumnPool pool = fixtures::pool_of_all(chain());
   const std::vector<int> held{0, 2};
   EXPECT_EQ(improve_packing(pool, held, 20, 30), held);
-  const ClusterResult r = improve_by_clusters(pool, held, ClusterDef{3, 1000}, 100000, exact_sub(), kNever);
+  const ClusterResult r = improve_by_clusters(pool, held, ClusterDef{3, 1000}, 100000, exact_sub(), fixtures::never);
   EXPECT_EQ(r.packing, (std::vector<int>{1, 3, 4}));
   EXPECT_DOUBLE_EQ(packing_worth(pool, r.packing), 28.0);
   EXPECT_EQ(r.improving, 1);
   EXPECT_GE(r.moves, 2);  // after the gain, one more cycle finds nothing
   EXPECT_GT(r.work, 0);
   // Clusters of two cannot shift all three: the packing stays.
-  const ClusterResult pairs = improve_by_clusters(pool, held, ClusterDef{2, 1000}, 100000, exact_sub(), kNever);
+  const ClusterResult pairs =
+      improve_by_clusters(pool, held, ClusterDef{2, 1000}, 100000, exact_sub(), fixtures::never);
   EXPECT_EQ(pairs.packing, held);
   EXPECT_EQ(pairs.improving, 0);
   EXPECT_EQ(pairs.moves, 3);  // one cycle over the three seeds
@@ -65,7 +64,7 @@ TEST(ClusterSearch, RelatedAgentsByTasksShared) {
 
 TEST(ClusterSearch, NoBudgetNoMoves) {
   const ColumnPool pool = fixtures::pool_of_all(chain());
-  const ClusterResult r = improve_by_clusters(pool, {0, 2}, ClusterDef{3, 1000}, 0, exact_sub(), kNever);
+  const ClusterResult r = improve_by_clusters(pool, {0, 2}, ClusterDef{3, 1000}, 0, exact_sub(), fixtures::never);
   EXPECT_EQ(r.packing, (std::vector<int>{0, 2}));
   EXPECT_EQ(r.moves, 0);
   EXPECT_EQ(r.work, 0);
@@ -83,13 +82,15 @@ TEST(ClusterSearch, WholeRoundClustersReachTheOptimum) {
     const int agents = p.agents;
     const ColumnPool pool = fixtures::pool_of_all(p);
     const SolveResult best = make_solver("exact")->solve(p);
-    const ClusterResult whole = improve_by_clusters(pool, {}, ClusterDef{agents, 100000}, 1000000, exact_sub(), kNever);
+    const ClusterResult whole =
+        improve_by_clusters(pool, {}, ClusterDef{agents, 100000}, 1000000, exact_sub(), fixtures::never);
     EXPECT_NEAR(packing_worth(pool, whole.packing), best.objective, 1e-9) << "instance " << i;
     EXPECT_TRUE(is_packing(p, whole.packing)) << "instance " << i;
     std::vector<int> all(p.columns.size());
     std::iota(all.begin(), all.end(), 0);
     const std::vector<int> start = greedy_packing(p, all);
-    const ClusterResult small = improve_by_clusters(pool, start, ClusterDef{2, 1000}, 1000000, exact_sub(), kNever);
+    const ClusterResult small =
+        improve_by_clusters(pool, start, ClusterDef{2, 1000}, 1000000, exact_sub(), fixtures::never);
     EXPECT_TRUE(is_packing(p, small.packing)) << "instance " << i;
     EXPECT_GE(packing_worth(pool, small.packing), packing_worth(pool, start) - 1e-9) << "instance " << i;
   }

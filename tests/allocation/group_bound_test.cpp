@@ -15,8 +15,6 @@
 namespace mrta::allocation {
 namespace {
 
-const auto kNoDeadline = [] { return false; };
-
 // Two five-cycles: in each, agent i of the cycle bids 10 on tasks {i, i+1 mod 5} of its own
 // five. At most two of a cycle's bundles are disjoint (optimum 40 in all), while the LP takes
 // every bundle at 1/2 (50); every clique is a pair of neighbours, which x = 1/2 never
@@ -35,18 +33,18 @@ TEST(GroupBound, ClosesOddCyclesThatTheLpSplits) {
   const ColumnPool pool = fixtures::pool_of_all(p);
   const std::vector<double> half(pool.value.size(), 0.5);
   EXPECT_EQ(conflict_groups(pool, half, 8), (std::vector<std::vector<int>>{{0, 1, 2, 3, 4}, {5, 6, 7, 8, 9}}));
-  const GroupBound g = group_bound(pool, half, {}, {}, GroupBoundDef{8, 200}, 1000000, kNoDeadline);
+  const GroupBound g = group_bound(pool, half, {}, {}, GroupBoundDef{8, 200}, 1000000, fixtures::never);
   EXPECT_TRUE(g.converged);
   EXPECT_NEAR(g.bound, 40.0, 1e-9);
   EXPECT_TRUE(is_packing(p, g.packing));
   EXPECT_NEAR(packing_value(p, g.packing), 40.0, 1e-9);
   EXPECT_GT(g.work, 0);
   // Groups of two cannot see a cycle: their bound stays above the optimum.
-  const GroupBound pairs = group_bound(pool, half, {}, {}, GroupBoundDef{2, 200}, 1000000, kNoDeadline);
+  const GroupBound pairs = group_bound(pool, half, {}, {}, GroupBoundDef{2, 200}, 1000000, fixtures::never);
   EXPECT_GT(pairs.bound, 40.0 + 1e-6);
   EXPECT_LE(pairs.bound, 50.0 + 1e-9);
   // No budget: no search, no bound.
-  const GroupBound none = group_bound(pool, half, {}, {}, GroupBoundDef{8, 200}, 0, kNoDeadline);
+  const GroupBound none = group_bound(pool, half, {}, {}, GroupBoundDef{8, 200}, 0, fixtures::never);
   EXPECT_EQ(none.work, 0);
   EXPECT_EQ(none.bound, std::numeric_limits<double>::infinity());
 }
@@ -96,7 +94,7 @@ TEST(GroupBound, NeverBelowTheOptimumAndExactForOneGroup) {
       for (std::int64_t budget : {1, 5, 50, 100000}) {
         for (const GroupBoundDef& def : {GroupBoundDef{group, 200}, GroupBoundDef{group, 200, 3, 0.5}}) {
           for (const std::vector<double>& from : {std::vector<double>{}, start}) {
-            const GroupBound g = group_bound(pool, x, from, {}, def, budget, kNoDeadline);
+            const GroupBound g = group_bound(pool, x, from, {}, def, budget, fixtures::never);
             EXPECT_GE(g.bound, optimum - 1e-9) << "instance " << i << " group " << group << " budget " << budget;
             EXPECT_TRUE(is_packing(p, g.packing)) << "instance " << i;
             EXPECT_LE(packing_value(p, g.packing), optimum + 1e-9) << "instance " << i;
@@ -108,7 +106,7 @@ TEST(GroupBound, NeverBelowTheOptimumAndExactForOneGroup) {
     // components of the conflict graph, which decompose the round exactly.
     const std::vector<double> all(pool.value.size(), 1.0);
     for (const GroupBoundDef& def : {GroupBoundDef{agents, 500}, GroupBoundDef{agents, 500, 3, 0.5}}) {
-      const GroupBound whole = group_bound(pool, all, start, {}, def, 10000000, kNoDeadline);
+      const GroupBound whole = group_bound(pool, all, start, {}, def, 10000000, fixtures::never);
       EXPECT_TRUE(whole.converged) << "instance " << i;
       EXPECT_NEAR(whole.bound, optimum, 1e-6) << "instance " << i;
       EXPECT_NEAR(packing_value(p, whole.packing), optimum, 1e-6) << "instance " << i;

@@ -14,8 +14,6 @@
 namespace mrta::allocation {
 namespace {
 
-const auto kNever = [] { return false; };
-
 std::vector<int> all_agents(const WdpProblem& p) {
   std::vector<int> agents(static_cast<std::size_t>(p.agents));
   std::iota(agents.begin(), agents.end(), 0);
@@ -54,7 +52,7 @@ TEST(GroupSearch, FindsTheBestPackingOfEveryRandomGroup) {
     std::vector<double> v(pool.value.size());
     for (std::size_t c = 0; c < v.size(); ++c) v[c] = pool.value[c] - static_cast<double>(rng.below(20));
     const double optimum = fixtures::brute_force_optimum(at_values(p, v));
-    const GroupSearchResult r = search_group(pool, all_agents(p), v, {}, 100000000, kNever);
+    const GroupSearchResult r = search_group(pool, all_agents(p), v, {}, 100000000, fixtures::never);
     ASSERT_TRUE(r.complete) << "instance " << i;
     EXPECT_NEAR(r.best, optimum, 1e-9) << "instance " << i;
     EXPECT_NEAR(r.upper, optimum, 1e-9) << "instance " << i;
@@ -76,7 +74,7 @@ TEST(GroupSearch, FindsTheBestPackingOfEveryRandomGroup) {
     std::vector<double> v_two;
     for (std::size_t c = 0; c < p.columns.size(); ++c)
       if (p.columns[c].agent == some[0] || p.columns[c].agent == some[1]) v_two.push_back(v[c]);
-    const GroupSearchResult part = search_group(pool, some, v, {}, 100000000, kNever);
+    const GroupSearchResult part = search_group(pool, some, v, {}, 100000000, fixtures::never);
     EXPECT_NEAR(part.best, fixtures::brute_force_optimum(at_values(two, v_two)), 1e-9) << "instance " << i;
     for (int c : part.packing) {
       const int agent = pool.agent[static_cast<std::size_t>(c)];
@@ -93,7 +91,7 @@ TEST(GroupSearch, CutShortItStillBoundsTheGroup) {
     const ColumnPool pool = fixtures::pool_of_all(p);
     const double optimum = fixtures::brute_force_optimum(p);
     for (std::int64_t cap : {0, 1, 3, 10}) {
-      const GroupSearchResult r = search_group(pool, all_agents(p), pool.value, {}, cap, kNever);
+      const GroupSearchResult r = search_group(pool, all_agents(p), pool.value, {}, cap, fixtures::never);
       EXPECT_GE(r.upper, optimum - 1e-9) << "instance " << i << " cap " << cap;
       EXPECT_LE(r.best, optimum + 1e-9) << "instance " << i << " cap " << cap;
       EXPECT_TRUE(is_packing(p, as_problem_columns(pool, r.packing))) << "instance " << i;
@@ -120,7 +118,7 @@ TEST(GroupSearch, EndsAtOnceWhenTheBestColumnsAreDisjoint) {
       6,
       {{0, {0, 1}, 10.0}, {0, {0, 2}, 4.0}, {1, {2, 3}, 9.0}, {1, {1, 3}, 5.0}, {2, {4, 5}, 8.0}, {2, {0, 5}, 7.0}}};
   const ColumnPool pool = fixtures::pool_of_all(p);
-  const GroupSearchResult r = search_group(pool, all_agents(p), pool.value, {}, 1000, kNever);
+  const GroupSearchResult r = search_group(pool, all_agents(p), pool.value, {}, 1000, fixtures::never);
   EXPECT_TRUE(r.complete);
   EXPECT_EQ(r.nodes, 1);
   EXPECT_NEAR(r.best, 27.0, 1e-12);
@@ -131,10 +129,10 @@ TEST(GroupSearch, StartsFromTheGivenPacking) {
   // Agents 0 and 1 both want task 0; the best is 0 on {0} (6) with 1 on {1} (5).
   const WdpProblem p{2, 2, {{0, {0}, 6.0}, {0, {1}, 1.0}, {1, {0}, 7.0}, {1, {1}, 5.0}}};
   const ColumnPool pool = fixtures::pool_of_all(p);
-  const GroupSearchResult fresh = search_group(pool, all_agents(p), pool.value, {}, 1000, kNever);
+  const GroupSearchResult fresh = search_group(pool, all_agents(p), pool.value, {}, 1000, fixtures::never);
   EXPECT_NEAR(fresh.best, 11.0, 1e-12);
   // Given the optimum to beat, it proves it and reports no packing that improved on it.
-  const GroupSearchResult warm = search_group(pool, all_agents(p), pool.value, {0, 3}, 1000, kNever);
+  const GroupSearchResult warm = search_group(pool, all_agents(p), pool.value, {0, 3}, 1000, fixtures::never);
   EXPECT_TRUE(warm.complete);
   EXPECT_NEAR(warm.best, 11.0, 1e-12);
   EXPECT_TRUE(warm.better.empty());

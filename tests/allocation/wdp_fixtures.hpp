@@ -54,6 +54,9 @@ inline WdpProblem small_random_round(Rng& rng, int max_agents, int max_tasks, in
   return p;
 }
 
+/// An `out_of_time` that never says so.
+inline bool never() { return false; }
+
 /// The solvers' column pool of every column of `p`.
 inline ColumnPool pool_of_all(const WdpProblem& p) {
   std::vector<int> all(p.columns.size());
