@@ -62,27 +62,28 @@ done
 
 # Real rounds: dump the rounds of the workloads, then solve each with every solver in one
 # process. 4x50 is the paper's scenario 1 on map A (one run); the larger ones live in
-# bench/scenarios/.
-dump() {  # NAME SCENARIO [--set ...]
-  local name="$1" scenario="$2"
-  shift 2
+# bench/scenarios/ (16x200: four runs, 50x500: one).
+dump() {  # NAME RUNS SCENARIO [--set ...]
+  local name="$1" runs="$2" scenario="$3"
+  shift 3
   if [ -n "$keep" ] && [ -d "$rounds/$name/rounds" ]; then
     echo "== rounds $name (kept, in $rounds/$name)" >&2
     return
   fi
   echo "== rounds $name" >&2
-  "$build/app/mrtasim" run "$scenario" --runs 1 --jobs 1 --dump-rounds --no-render --no-timing --quiet \
+  "$build/app/mrtasim" run "$scenario" --runs "$runs" --jobs 2 --dump-rounds --no-render --no-timing --quiet \
     --out "$rounds/$name" "$@"
 }
 quick_steps=()
 [ "$quick" = 1 ] && quick_steps=(--set mission.max_steps=100)
-dump 4x50 "$here/scenarios/paper/s1_map_a.yaml" "${quick_steps[@]}"
+dump 4x50 1 "$here/scenarios/paper/s1_map_a.yaml" "${quick_steps[@]}"
 "$build/bench/bench_rounds" --solvers exact,cbc --out "$out/rounds.csv" "$rounds/4x50" >"$out/rounds_summary.csv"
 if [ "$quick" = 0 ]; then
   # The large rounds with the bench scenarios' budget (20000 nodes). CBC needs minutes per
   # such round (docs/performance.md); MRTA_BENCH_CBC_LARGE=1 includes it anyway.
-  dump 16x200 "$here/bench/scenarios/wdp_16x200.yaml"
-  dump 50x500 "$here/bench/scenarios/wdp_50x500.yaml"
+  # Four runs of 16x200 (other task draws): one run's 20 rounds can be a lucky sample.
+  dump 16x200 4 "$here/bench/scenarios/wdp_16x200.yaml"
+  dump 50x500 1 "$here/bench/scenarios/wdp_50x500.yaml"
   large="exact"
   [ "${MRTA_BENCH_CBC_LARGE:-0}" = 1 ] && large="exact,cbc"
   "$build/bench/bench_rounds" --solvers "$large" --budget 20000 --out "$out/rounds_large.csv" \
