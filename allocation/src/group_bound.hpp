@@ -12,11 +12,12 @@
 // fractionally (in a crowded corner the LP shares tasks between agents in ways no packing
 // can). The prices come from column generation: a master LP over whole-group packings (Clp),
 // priced by a depth-first search of each group (group_search.hpp). It starts at given prices
-// (the root LP's duals: U is then the LP bound, and the groups' best packings there seed the
-// master); while short searches still find packings the master wants, the searches stay short
-// (their U is loose, the columns are what counts); past that every search runs in full, at
-// prices smoothed towards those of the lowest U so far (Wentges), and at the master's own
-// prices once the smoothed ones bring nothing in.
+// (the root LP's duals: U there is at most the LP bound, often equal to it as the duals make
+// many packings tie, and the groups' best packings there seed the master); while short
+// searches still find packings the master wants, the searches stay short (their U is loose,
+// the columns are what counts); past that every search runs in full, at prices smoothed
+// towards those of the lowest U so far (Wentges), and at the master's own prices once the
+// smoothed ones bring nothing in.
 #include "lagrangian.hpp"
 
 #include <cstdint>
