@@ -448,7 +448,8 @@ SolveResult ExactSolver::solve(const WdpProblem& problem) {
     // Whatever the moves and the group bound left goes back to the priced search, which
     // starts again from the root with their incumbent (rounds of a dozen agents are often
     // proved this way).
-    if (!done && moves && limit - extra_work > priced->nodes() && bound > priced->best() + kTolerance) {
+    if (!done && moves && limit > kPlainBudget && limit - extra_work > priced->nodes() &&
+        bound > priced->best() + kTolerance) {
       done = priced->run(limit - extra_work);
       bound = std::min(bound, priced->open_bound());
     }

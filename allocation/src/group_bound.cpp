@@ -221,9 +221,10 @@ GroupBound group_bound(const ColumnPool& pool, const std::vector<double>& x, con
     };
     std::vector<double> centre;  // the prices of the lowest U so far
     if (start.size() == static_cast<std::size_t>(pool.tasks)) {
-      bool exact = true;
-      out.bound = evaluate(start, budget, exact);
       centre = start;
+      for (double& p : centre) p = std::max(p, 0.0);  // U needs prices >= 0
+      bool exact = true;
+      out.bound = evaluate(centre, budget, exact);
       for (int g = 0; g < count; ++g) master.add(g, held[static_cast<std::size_t>(g)]);
       offer(held);
     }

@@ -51,10 +51,10 @@ struct GroupBound {
 std::vector<std::vector<int>> conflict_groups(const ColumnPool& pool, const std::vector<double>& x, int max_group);
 
 /// The bound over `pool` (its tasks and cut rows alike), starting from the LP solution `x`,
-/// its prices `start` (one per pool row; any other size: none) and the packing `incumbent`; the group searches spend at
-/// most `budget` nodes in all and check `out_of_time()` every 1024 nodes (a search stopped by it counts as out of
-/// nodes; an exception from it, a stop request, propagates). A search that runs out of nodes bounds its group by the
-/// sum of its agents' best reduced values instead. Deterministic.
+/// its prices `start` (one per pool row, those below 0 taken as 0; any other size: none) and the packing `incumbent`;
+/// the group searches spend at most `budget` nodes in all and check `out_of_time()` every 1024 nodes (a search stopped
+/// by it counts as out of nodes; an exception from it, a stop request, propagates). A search that runs out of nodes
+/// bounds its group by the sum of its agents' best reduced values instead. Deterministic.
 GroupBound group_bound(const ColumnPool& pool, const std::vector<double>& x, const std::vector<double>& start,
                        const std::vector<int>& incumbent, const GroupBoundDef& def, std::int64_t budget,
                        const std::function<bool()>& out_of_time);

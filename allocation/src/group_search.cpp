@@ -4,6 +4,7 @@
 #include "memo_table.hpp"
 
 #include <algorithm>
+#include <optional>
 
 namespace mrta::allocation {
 
@@ -14,7 +15,7 @@ constexpr std::size_t kBetterKept = 16;  // improving packings reported, the las
 class GroupSearch {
  public:
   GroupSearch(const ColumnPool& pool, const std::vector<int>& agents, const std::vector<double>& value)
-      : pool_(pool), v_(value), used_(static_cast<std::size_t>(pool.words), 0), key_(used_.size()), memo_(pool.words) {
+      : pool_(pool), v_(value), used_(static_cast<std::size_t>(pool.words), 0), key_(used_.size()) {
     for (int a : agents) {
       std::vector<int> list;
       for (int c : pool.by_agent[static_cast<std::size_t>(a)]) {
@@ -27,6 +28,7 @@ class GroupSearch {
     }
     std::stable_sort(lists_.begin(), lists_.end(), [](const auto& x, const auto& y) { return x.size() < y.size(); });
     const std::size_t n = lists_.size();
+    if (n >= 3) memo_.emplace(pool.words);  // levels 1 .. n-2 use it
     top_.assign(n, -1);
     top_value_.assign(n, 0.0);
     next_value_.assign(n, 0.0);
@@ -55,7 +57,7 @@ class GroupSearch {
     dfs(0, 0.0);
     out.best = best_;
     out.packing = best_packing_;
-    out.nodes = nodes_;
+    out.nodes = std::min(nodes_, cap_);  // the node that found the cap spent is not searched
     out.complete = !stopped_;
     if (out.complete) out.upper = best_;
     out.better = std::move(better_);
@@ -97,13 +99,13 @@ class GroupSearch {
     const bool memo = level > 0 && level + 1 < lists_.size();
     if (memo) {
       set_key(level);
-      if (gained + memo_.find(level, key_) <= best_) return;
+      if (gained + memo_->find(level, key_) <= best_) return;
     }
     expand(level, gained);
     // A finished subtree found nothing above best_: its completions are worth <= best_ - gained.
     if (memo && !stopped_) {
       set_key(level);
-      memo_.store(level, key_, best_ - gained);
+      memo_->store(level, key_, best_ - gained);
     }
   }
 
@@ -174,9 +176,9 @@ class GroupSearch {
   std::vector<std::uint64_t> used_;
   std::vector<std::uint64_t> key_;                 // scratch: used_ within reach_ of a level
   std::vector<std::vector<std::uint64_t>> reach_;  // per level: the tasks its agent and later ones can take
-  MemoTable memo_;
-  std::vector<int> top_;                        // per level, scratch of expand(): best fitting column
-  std::vector<double> top_value_, next_value_;  // ... its value and that of the next fitting one
+  std::optional<MemoTable> memo_;                  // for three agents or more
+  std::vector<int> top_;                           // per level, scratch of expand(): best fitting column
+  std::vector<double> top_value_, next_value_;     // ... its value and that of the next fitting one
   std::vector<char> paired_;
   std::vector<int> stack_;
   double best_ = 0.0;

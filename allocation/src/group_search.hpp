@@ -22,7 +22,7 @@ struct GroupSearchResult {
   double best = 0.0;                     ///< value of the best packing found
   std::vector<int> packing;              ///< its pool columns
   double upper = 0.0;                    ///< a proven bound on the group's best packing
-  std::int64_t nodes = 0;                ///< search nodes spent
+  std::int64_t nodes = 0;                ///< search nodes spent, at most the cap
   bool complete = false;                 ///< searched to the end: `best` is the optimum, `upper` = `best`
   std::vector<std::vector<int>> better;  ///< the packings that improved on the best so far, in order
 };

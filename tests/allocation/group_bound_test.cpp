@@ -87,15 +87,16 @@ TEST(GroupBound, NeverBelowTheOptimumAndExactForOneGroup) {
     const ColumnPool pool = fixtures::pool_of_all(p);
     std::vector<double> x(pool.value.size());
     for (double& v : x) v = static_cast<double>(rng.below(4)) / 4.0;
-    // Any prices >= 0 may start it.
+    // Any prices may start it (those below 0 count as 0: U needs prices >= 0).
     std::vector<double> start(static_cast<std::size_t>(pool.tasks));
-    for (double& v : start) v = static_cast<double>(rng.below(40)) / 4.0;
+    for (double& v : start) v = static_cast<double>(rng.below(40)) / 4.0 - 2.0;
     for (int group : {1, 2, agents}) {
       for (std::int64_t budget : {1, 5, 50, 100000}) {
         for (const GroupBoundDef& def : {GroupBoundDef{group, 200}, GroupBoundDef{group, 200, 3, 0.5}}) {
           for (const std::vector<double>& from : {std::vector<double>{}, start}) {
             const GroupBound g = group_bound(pool, x, from, {}, def, budget, fixtures::never);
             EXPECT_GE(g.bound, optimum - 1e-9) << "instance " << i << " group " << group << " budget " << budget;
+            EXPECT_LE(g.work, budget) << "instance " << i << " group " << group << " budget " << budget;
             EXPECT_TRUE(is_packing(p, g.packing)) << "instance " << i;
             EXPECT_LE(packing_value(p, g.packing), optimum + 1e-9) << "instance " << i;
           }

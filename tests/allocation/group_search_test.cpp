@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <map>
 #include <numeric>
 
 namespace mrta::allocation {
@@ -83,9 +85,25 @@ TEST(GroupSearch, FindsTheBestPackingOfEveryRandomGroup) {
   }
 }
 
+// Eight agents crowding 24 tasks, 40 bundles of 4 each: a search of many thousand nodes.
+WdpProblem crowded(Rng& rng) {
+  WdpProblem p{8, 24, {}};
+  for (int a = 0; a < 8; ++a) {
+    for (int b = 0; b < 40; ++b) {
+      std::vector<int> bundle;
+      while (bundle.size() < 4) {
+        const int t = static_cast<int>(rng.below(24));
+        if (std::find(bundle.begin(), bundle.end(), t) == bundle.end()) bundle.push_back(t);
+      }
+      p.columns.push_back(WdpColumn{a, bundle, 10.0 + static_cast<double>(rng.below(1000)) / 100.0});
+    }
+  }
+  return p;
+}
+
 TEST(GroupSearch, CutShortItStillBoundsTheGroup) {
   Rng rng(516);
-  int cut = 0;
+  std::map<std::int64_t, int> cut;  // per cap: searches it cut short
   for (int i = 0; i < 150; ++i) {
     const WdpProblem p = fixtures::small_random_round(rng, 6, 10, 6, 40);
     const ColumnPool pool = fixtures::pool_of_all(p);
@@ -95,20 +113,30 @@ TEST(GroupSearch, CutShortItStillBoundsTheGroup) {
       EXPECT_GE(r.upper, optimum - 1e-9) << "instance " << i << " cap " << cap;
       EXPECT_LE(r.best, optimum + 1e-9) << "instance " << i << " cap " << cap;
       EXPECT_TRUE(is_packing(p, as_problem_columns(pool, r.packing))) << "instance " << i;
-      EXPECT_LE(r.nodes, cap + 1) << "instance " << i << " cap " << cap;
+      EXPECT_LE(r.nodes, cap) << "instance " << i << " cap " << cap;
       if (r.complete) {
         EXPECT_NEAR(r.best, optimum, 1e-9) << "instance " << i << " cap " << cap;
       } else {
-        ++cut;
+        ++cut[cap];
       }
     }
   }
-  EXPECT_GT(cut, 100);  // the caps did cut searches short
-  // A passed deadline stops it at its 1024th node.
-  const WdpProblem p = fixtures::small_random_round(rng, 6, 10, 6, 40);
+  for (std::int64_t cap : {0, 1, 3, 10}) EXPECT_GT(cut[cap], 10) << "cap " << cap;  // the caps did cut searches short
+}
+
+TEST(GroupSearch, APassedDeadlineStopsItWithAValidBound) {
+  Rng rng(517);
+  const WdpProblem p = crowded(rng);
   const ColumnPool pool = fixtures::pool_of_all(p);
+  const GroupSearchResult full = search_group(pool, all_agents(p), pool.value, {}, 100000000, fixtures::never);
+  ASSERT_TRUE(full.complete);
+  ASSERT_GT(full.nodes, 5000);
   const GroupSearchResult stopped = search_group(pool, all_agents(p), pool.value, {}, 100000000, [] { return true; });
-  EXPECT_LE(stopped.nodes, 1024);
+  EXPECT_FALSE(stopped.complete);
+  EXPECT_EQ(stopped.nodes, 1024);  // checked every 1024 nodes
+  EXPECT_GE(stopped.upper, full.best - 1e-9);
+  EXPECT_LE(stopped.best, full.best + 1e-9);
+  EXPECT_TRUE(is_packing(p, as_problem_columns(pool, stopped.packing)));
 }
 
 TEST(GroupSearch, EndsAtOnceWhenTheBestColumnsAreDisjoint) {
