@@ -93,10 +93,7 @@ ClusterResult improve_by_clusters(const ColumnPool& pool, const std::vector<int>
         if (pick[static_cast<std::size_t>(a)] >= 0)
           held += pool.value[static_cast<std::size_t>(pick[static_cast<std::size_t>(a)])];
         for (int c : pool.by_agent[static_cast<std::size_t>(a)]) {
-          const std::uint64_t* mask = pool.mask(c);
-          bool clear = true;
-          for (std::size_t w = 0; w < fixed.size() && clear; ++w) clear = (mask[w] & fixed[w]) == 0;
-          if (!clear) continue;
+          if (!pool.clear_of(c, fixed)) continue;
           const auto tasks = pool.tasks_of(c);
           sub.columns.push_back(
               WdpColumn{static_cast<int>(k), {tasks.begin(), tasks.end()}, pool.value[static_cast<std::size_t>(c)]});

@@ -212,13 +212,7 @@ void Search::offer(const std::vector<int>& columns) {
   best_choice_ = columns;
 }
 
-bool Search::fits(int c) const {
-  const std::uint64_t* mask = pool_.mask(c);
-  for (std::size_t w = 0; w < used_.size(); ++w) {
-    if (mask[w] & used_[w]) return false;
-  }
-  return true;
-}
+bool Search::fits(int c) const { return pool_.clear_of(c, used_); }
 
 void Search::take(int c) {
   const std::uint64_t* mask = pool_.mask(c);

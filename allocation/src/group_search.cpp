@@ -65,13 +65,7 @@ class GroupSearch {
   }
 
  private:
-  bool fits(int c) const {
-    const std::uint64_t* mask = pool_.mask(c);
-    for (std::size_t w = 0; w < used_.size(); ++w) {
-      if (mask[w] & used_[w]) return false;
-    }
-    return true;
-  }
+  bool fits(int c) const { return pool_.clear_of(c, used_); }
   void flip(int c) {
     const std::uint64_t* mask = pool_.mask(c);
     for (std::size_t w = 0; w < used_.size(); ++w) used_[w] ^= mask[w];

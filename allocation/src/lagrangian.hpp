@@ -35,6 +35,15 @@ struct ColumnPool {
   const std::uint64_t* mask(int c) const {
     return &masks[static_cast<std::size_t>(c) * static_cast<std::size_t>(words)];
   }
+  /// True when pool column c holds no task (or row) of the task set `used` (words words).
+  bool clear_of(int c, const std::vector<std::uint64_t>& used) const {
+    const std::uint64_t* m = mask(c);
+    const std::uint64_t* u = used.data();
+    for (std::size_t w = 0, n = used.size(); w < n; ++w) {
+      if (m[w] & u[w]) return false;
+    }
+    return true;
+  }
   /// True when pool columns a and b hold a task (or row) in common.
   bool overlap(int a, int b) const {
     const std::uint64_t* ma = mask(a);
