@@ -9,6 +9,7 @@ add_library(mrta_io
   src/overrides.cpp
   src/study_loader.cpp
   src/round_reader.cpp
+  src/json_document.cpp
   src/yaml_document.cpp
   src/yaml_reader.cpp
   src/did_you_mean.cpp

@@ -51,7 +51,20 @@ struct BadRound {
 std::vector<BadRound> bad_rounds() {
   const std::string bid = R"([{"agent": 0, "tasks": [4], "utility": 1}])";
   return {
-      {"syntax", "{\n\"tasks\": [\n", "3:1", "YAML syntax error"},
+      {"syntax", "{\n\"tasks\": [\n", "3:1", "JSON syntax error"},
+      {"YAML syntax", "tasks: [\n", "2:1", "YAML syntax error"},
+      {"duplicate key", round_text(kTasks, kAgents, bid, ",\n\"tasks\": []"), "5:1",
+       "duplicate key 'tasks' in the round (first at line 2)"},
+      {"fractional task id", round_text(kTasks, kAgents, R"([{"agent": 0, "tasks": [4.0], "utility": 1}])"), "4:33",
+       "bids[0].tasks[0] must be an integer, got 4.0"},
+      {"task id as a string", round_text(kTasks, kAgents, R"([{"agent": 0, "tasks": ["4"], "utility": 1}])"), "4:33",
+       "bids[0].tasks[0] must be an integer, got the string \"4\""},
+      {"utility out of double range", round_text(kTasks, kAgents, R"([{"agent": 0, "tasks": [4], "utility": 1e999}])"),
+       "4:48", "bids[0].utility must be a finite number, got 1e999"},
+      {"too many tasks in a bid", round_text(kTasks, kAgents, R"([{"agent": 0, "tasks": [4, 9, 4], "utility": 1}])"),
+       "4:32", "bids[0].tasks must have 0..2 entries, got 3"},
+      {"YAML: misspelt bid key", "tasks: [{id: 4}]\nagents: [{id: 0}]\nbids:\n  - {agent: 0, taks: [4], utility: 1}\n",
+       "4:16", "unknown key 'taks' in bids[0]"},
       {"not a map", "[1, 2]\n", "1:1", "the round must be a map of keys"},
       {"no tasks", "{\n\"agents\": [], \"bids\": []\n}\n", "1:1", "the round has no 'tasks' list"},
       {"unknown key", round_text(kTasks, kAgents, bid, ",\n\"bidz\": []"), "5:1", "unknown key 'bidz' in the round"},
@@ -85,6 +98,29 @@ TEST(RoundReader, MalformedFilesNameThePlace) {
       EXPECT_THAT(e.what(), HasSubstr(c.expected)) << c.label;
     }
   }
+}
+
+TEST(RoundReader, YamlAndJsonFormsReadTheSame) {
+  // A round written by hand in YAML reads as its JSON form does.
+  const std::string json = round_text(kTasks, kAgents,
+                                      R"([{"agent": 3, "tasks": [9, 4], "utility": 369.8},
+                                          {"agent": 0, "tasks": [4], "utility": null}])",
+                                      ",\n\"time\": 35");
+  const std::string yaml =
+      "time: 35\ntasks:\n  - {id: 4, x: 1.5, y: 2}\n  - id: 9\nagents: [{id: 0}, {id: 3}]\n"
+      "bids:\n  - agent: 3\n    tasks: [9, 4]\n    utility: 369.8\n"
+      "  - {agent: 0, tasks: [4], utility: ~}\n";
+  const RoundFile a = parse_round(json, "r.json"), b = parse_round(yaml, "r.yaml");
+  EXPECT_EQ(a.time, b.time);
+  EXPECT_EQ(a.tasks, b.tasks);
+  EXPECT_EQ(a.agents, b.agents);
+  ASSERT_EQ(a.bids.size(), b.bids.size());
+  for (std::size_t i = 0; i < a.bids.size(); ++i) {
+    EXPECT_EQ(a.bids[i].agent, b.bids[i].agent);
+    EXPECT_EQ(a.bids[i].tasks, b.bids[i].tasks);
+    EXPECT_EQ(a.bids[i].utility, b.bids[i].utility);
+  }
+  EXPECT_FALSE(b.program_objective.has_value());
 }
 
 TEST(RoundReader, MissingFileIsAnInputError) { EXPECT_THROW(read_round("/nonexistent/round-5.json"), InputError); }
