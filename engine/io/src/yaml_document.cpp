@@ -218,13 +218,25 @@ std::string read_document(const std::string& path, const DocumentKind& kind) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path, cannot + "no such file");
   if (!fs::is_regular_file(path, ec)) throw InputError(path, cannot + "not a regular file");
-  if (fs::file_size(path, ec) > kind.max_bytes) throw InputError(path, too_large(kind));
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (!ec && size > kind.max_bytes) throw InputError(path, too_large(kind));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, cannot + errno_text(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
+  // Read in one piece at the size the file has (a stream copy grows its buffer step by step:
+  // a third of the time of reading a large round); a file that grew meanwhile is read to its
+  // end, within the cap.
+  std::string text(ec ? 0 : static_cast<std::size_t>(size), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
   if (in.bad()) throw InputError(path, cannot + errno_text(errno));
-  return text.str();
+  if (!in.eof()) {
+    std::ostringstream rest;
+    rest << in.rdbuf();
+    if (in.bad()) throw InputError(path, cannot + errno_text(errno));
+    text += rest.str();
+    if (text.size() > kind.max_bytes) throw InputError(path, too_large(kind));
+  }
+  return text;
 }
 
 YAML::Node parse_document(const std::string& text, const std::string& source, const DocumentKind& kind,
