@@ -4,6 +4,7 @@
 #include "memo_table.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <optional>
 
 namespace mrta::allocation {
@@ -41,6 +42,25 @@ class GroupSearch {
         for (std::size_t w = 0; w < used_.size(); ++w) reach_[k][w] |= mask[w];
       }
     }
+    // The rows the group can take, numbered densely, and per agent and row the columns of its
+    // list that hold the row, as bits.
+    local_.assign(static_cast<std::size_t>(pool.tasks), -1);
+    int rows = 0;
+    for (int t = 0; t < pool.tasks; ++t)
+      if ((reach_[0][static_cast<std::size_t>(t) >> 6] >> (t & 63)) & 1u) local_[static_cast<std::size_t>(t)] = rows++;
+    offset_.assign(n + 1, 0);
+    for (std::size_t k = 0; k < n; ++k) offset_[k + 1] = offset_[k] + (lists_[k].size() + 63) / 64;
+    holding_.assign(static_cast<std::size_t>(rows), {});
+    for (std::size_t k = 0; k < n; ++k) {
+      for (std::size_t i = 0; i < lists_[k].size(); ++i) {
+        for (int t : pool.tasks_of(lists_[k][i])) {
+          auto& bits = holding_[static_cast<std::size_t>(local_[static_cast<std::size_t>(t)])];
+          if (bits.empty()) bits.assign(offset_[n], 0);
+          bits[offset_[k] + i / 64] |= std::uint64_t{1} << (i % 64);
+        }
+      }
+    }
+    blocked_.assign((n + 1) * offset_[n], 0);
   }
 
   GroupSearchResult run(const std::vector<int>& start, std::int64_t cap, const std::function<bool()>& out_of_time) {
@@ -103,21 +123,44 @@ class GroupSearch {
     }
   }
 
+  // The first column of agent k's list from index `from` on that fits the node at `level`
+  // (-1: none): the first bit of its list not blocked by the tasks taken above.
+  int first_fitting(std::size_t level, std::size_t k, std::size_t from) const {
+    const std::uint64_t* b = &blocked_[level * offset_.back() + offset_[k]];
+    const std::size_t words = offset_[k + 1] - offset_[k];
+    for (std::size_t w = from / 64; w < words; ++w) {
+      std::uint64_t free = ~b[w];
+      if (w == from / 64) free &= ~std::uint64_t{0} << (from % 64);
+      if (free == 0) continue;
+      const std::size_t i = w * 64 + static_cast<std::size_t>(std::countr_zero(free));
+      return i < lists_[k].size() ? static_cast<int>(i) : -1;
+    }
+    return -1;
+  }
+
+  // The blocked columns of the agents after `level` once its agent takes `c` (-1: none).
+  void block_below(std::size_t level, int c) {
+    const std::size_t words = offset_.back();
+    const std::size_t from = offset_[level + 1];
+    const std::uint64_t* up = &blocked_[level * words];
+    std::uint64_t* down = &blocked_[(level + 1) * words];
+    std::copy(up + from, up + words, down + from);
+    if (c < 0) return;
+    for (int t : pool_.tasks_of(c)) {
+      const auto& bits = holding_[static_cast<std::size_t>(local_[static_cast<std::size_t>(t)])];
+      for (std::size_t w = from; w < words; ++w) down[w] |= bits[w];
+    }
+  }
+
   void expand(std::size_t level, double gained) {
     // Each agent from this level on at its best fitting column, and the value of its next.
     const std::size_t n = lists_.size();
     for (std::size_t k = level; k < n; ++k) {
-      top_[k] = -1;
-      top_value_[k] = next_value_[k] = 0.0;
-      for (int c : lists_[k]) {
-        if (!fits(c)) continue;
-        if (top_[k] >= 0) {
-          next_value_[k] = v_[static_cast<std::size_t>(c)];
-          break;
-        }
-        top_[k] = c;
-        top_value_[k] = v_[static_cast<std::size_t>(c)];
-      }
+      const int t = first_fitting(level, k, 0);
+      const int u = t < 0 ? -1 : first_fitting(level, k, static_cast<std::size_t>(t) + 1);
+      top_[k] = t < 0 ? -1 : lists_[k][static_cast<std::size_t>(t)];
+      top_value_[k] = t < 0 ? 0.0 : v_[static_cast<std::size_t>(top_[k])];
+      next_value_[k] = u < 0 ? 0.0 : v_[static_cast<std::size_t>(lists_[k][static_cast<std::size_t>(u)])];
     }
     bool disjoint = true;
     for (std::size_t a = level; a < n && disjoint; ++a) {
@@ -150,18 +193,25 @@ class GroupSearch {
         break;
       }
     }
-    for (int c : lists_[level]) {
+    // This agent's fitting columns, best first.
+    const auto& list = lists_[level];
+    for (int i = first_fitting(level, level, 0); i >= 0;
+         i = first_fitting(level, level, static_cast<std::size_t>(i) + 1)) {
+      const int c = list[static_cast<std::size_t>(i)];
       const double v = v_[static_cast<std::size_t>(c)];
       if (gained + v + rest <= best_) break;  // the list is sorted: no later column does better
-      if (!fits(c)) continue;
       flip(c);
+      block_below(level, c);
       stack_.push_back(c);
       dfs(level + 1, gained + v);
       stack_.pop_back();
       flip(c);
       if (stopped_) return;
     }
-    if (gained + rest > best_) dfs(level + 1, gained);
+    if (gained + rest > best_) {
+      block_below(level, -1);
+      dfs(level + 1, gained);
+    }
   }
 
   const ColumnPool& pool_;
@@ -174,6 +224,10 @@ class GroupSearch {
   std::vector<int> top_;                           // per level, scratch of expand(): best fitting column
   std::vector<double> top_value_, next_value_;     // ... its value and that of the next fitting one
   std::vector<char> paired_;
+  std::vector<int> local_;                           // pool row -> its dense number in the group (-1: out of reach)
+  std::vector<std::size_t> offset_;                  // agent k's bits: words [offset_[k], offset_[k+1]) of a bit set
+  std::vector<std::vector<std::uint64_t>> holding_;  // per dense row: the agents' columns holding it
+  std::vector<std::uint64_t> blocked_;               // per level: the agents' columns meeting a task taken above
   std::vector<int> stack_;
   double best_ = 0.0;
   std::vector<int> best_packing_;
