@@ -85,7 +85,6 @@ class GroupSearch {
   }
 
  private:
-  bool fits(int c) const { return pool_.clear_of(c, used_); }
   void flip(int c) {
     const std::uint64_t* mask = pool_.mask(c);
     for (std::size_t w = 0; w < used_.size(); ++w) used_[w] ^= mask[w];
