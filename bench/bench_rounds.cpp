@@ -3,7 +3,11 @@
 // compared on the same instances. Writes one CSV row per (round, solver) and prints a
 // summary per (folder, solver): median, p95 and max time, optimal rounds, worst gap.
 //
-//   bench_rounds [--solvers exact,cbc] [--budget N] [--repeat R] [--out FILE] DIR...
+//   bench_rounds [--solvers exact,cbc] [--budget N] [--time-limit MS] [--repeat R] [--out FILE] DIR...
+//
+// `--time-limit` adds the solvers' wall-clock cap (`auction.solve_time_ms`), which makes
+// results depend on the machine: for measuring what a round reaches within a time, not for
+// reference results.
 //
 // The time is the solve call alone (reading and converting the file are not counted), the
 // best of R repeats, as the thread's CPU time (`cpu_ms`: what the summary uses, as steady as
@@ -34,6 +38,7 @@ using mrta::allocation::SolveResult;
 struct Options {
   std::vector<std::string> solvers{"exact", "cbc"};
   std::int64_t budget = mrta::kDefaultSolveBudget;
+  double time_limit_ms = 0.0;  // none
   int repeat = 1;
   std::string out;
   std::vector<std::string> dirs;
@@ -58,6 +63,8 @@ Options parse(int argc, char** argv) {
       o.solvers = split(next());
     else if (a == "--budget")
       o.budget = std::stoll(next());
+    else if (a == "--time-limit")
+      o.time_limit_ms = std::stod(next());
     else if (a == "--repeat")
       o.repeat = std::max(1, std::stoi(next()));
     else if (a == "--out")
@@ -108,12 +115,13 @@ double thread_cpu_ms() {
   return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
 }
 
-Row timed_solve(const std::string& solver, std::int64_t budget, int repeat,
+Row timed_solve(const std::string& solver, std::int64_t budget, double time_limit_ms, int repeat,
                 const mrta::allocation::WdpProblem& problem) {
   Row best;
   best.cpu_ms = 1e300;
   for (int r = 0; r < repeat; ++r) {
-    auto s = mrta::allocation::make_solver(solver, mrta::allocation::SolverDef{.budget = budget, .stop = {}});
+    auto s = mrta::allocation::make_solver(
+        solver, mrta::allocation::SolverDef{.budget = budget, .time_limit_ms = time_limit_ms, .stop = {}});
     const double c0 = thread_cpu_ms();
     const auto t0 = std::chrono::steady_clock::now();
     SolveResult result = s->solve(problem);
@@ -143,7 +151,7 @@ int main(int argc, char** argv) {
         const mrta::io::RoundFile round = mrta::io::read_round(path.string());
         const mrta::app::RoundProgram program = mrta::app::round_program(round);
         for (std::size_t s = 0; s < o.solvers.size(); ++s) {
-          const Row row = timed_solve(o.solvers[s], o.budget, o.repeat, program.problem);
+          const Row row = timed_solve(o.solvers[s], o.budget, o.time_limit_ms, o.repeat, program.problem);
           const double gap = mrta::allocation::relative_gap(row.result);
           times[s].push_back(row.cpu_ms);
           optimal[s] += row.result.status == mrta::SolveStatus::Optimal ? 1 : 0;

@@ -172,6 +172,8 @@ void add_solve(CLI::App& app, Commands& commands) {
   c->add_option("round", a.round, "Round JSON (run --dump-rounds; docs/outputs.md)")->required();
   c->add_option("--solver", a.solver, "A winner solver (see methods; default: the fallback one)");
   c->add_option("--budget", a.budget, "Work units (search nodes)")->capture_default_str();
+  c->add_option("--time-limit", a.time_limit_ms,
+                "Also stop after this many ms of wall time (0: none; the result then depends on the machine)");
 }
 
 void add_bound(CLI::App& app, Commands& commands) {

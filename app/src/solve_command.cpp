@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <ostream>
 #include <stdexcept>
 
@@ -62,16 +63,22 @@ int solve_command(const SolveArgs& args, std::ostream& out) {
     throw InputError("--solver",
                      "unknown winner solver '" + name + "' (registered: " + allocation::solvers().joined_names() + ")");
   if (args.budget < 0) throw InputError("--budget", "must be >= 0, got " + std::to_string(args.budget));
+  if (!(args.time_limit_ms >= 0.0) || !std::isfinite(args.time_limit_ms))
+    throw InputError("--time-limit", "must be a finite number >= 0, got " + io::format_number(args.time_limit_ms));
   const io::RoundFile round = io::read_round(args.round, interrupt_token());
   const RoundProgram program = round_program(round);
-  auto solver = allocation::make_solver(name, allocation::SolverDef{.budget = args.budget, .stop = interrupt_token()});
+  auto solver = allocation::make_solver(
+      name,
+      allocation::SolverDef{.budget = args.budget, .time_limit_ms = args.time_limit_ms, .stop = interrupt_token()});
   const auto t0 = std::chrono::steady_clock::now();
   const allocation::SolveResult result = solver->solve(program.problem);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   out << "round: " << args.round << " (time " << round.time << "): " << round.agents.size() << " agents, "
       << round.tasks.size() << " tasks, " << round.bids.size() << " bids, " << program.problem.columns.size()
       << " columns\n";
-  out << "solver: " << name << ", budget " << args.budget << "\n";
+  out << "solver: " << name << ", budget " << args.budget;
+  if (args.time_limit_ms > 0.0) out << ", time limit " << io::format_number(args.time_limit_ms) << " ms";
+  out << "\n";
   out << "status: " << to_string(result.status) << "\n";
   out << "objective: " << io::format_number(result.objective) << "\n";
   out << "bound: " << io::format_number(result.bound) << "\n";

@@ -94,6 +94,14 @@ TEST(SolveCommand, CombinatorialAuctionKnownOptimumWithEverySolver) {
                              "bid 5: agent 2, tasks [10], utility 3\n", "bid 7: agent 3, tasks [11], utility 2.5\n"})
       EXPECT_NE(o.text.find(line), std::string::npos) << solver << ": " << line << o.text;
   }
+  // A wall-clock cap that the solve does not reach changes nothing, and is stated.
+  for (const char* solver : {"exact", "cbc"}) {
+    const Output capped = run("solve " + file + " --solver " + solver + " --time-limit 60000");
+    ASSERT_EQ(capped.status, 0) << capped.text;
+    EXPECT_EQ(field(capped.text, "objective"), "12.5") << solver << "\n" << capped.text;
+    EXPECT_EQ(field(capped.text, "status"), "optimal") << solver;
+    EXPECT_EQ(field(capped.text, "solver"), std::string(solver) + ", budget 500000, time limit 60000 ms");
+  }
   // A budget of 0 nodes: whatever is returned is feasible, and the bound covers 12.5.
   const Output limited = run("solve " + file + " --budget 0");
   ASSERT_EQ(limited.status, 0) << limited.text;
@@ -116,6 +124,11 @@ TEST(SolveCommand, MalformedInputExitsTwoNamingThePlace) {
   const Output solver = run("solve " + file + " --solver gurobi");
   EXPECT_EQ(solver.status, 2) << solver.text;
   EXPECT_NE(solver.text.find("registered: cbc, exact"), std::string::npos) << solver.text;
+  for (const char* limit : {"-5", "nan", "inf"}) {
+    const Output bad_limit = run("solve " + file + " --time-limit " + limit);
+    EXPECT_EQ(bad_limit.status, 2) << limit << ": " << bad_limit.text;
+    EXPECT_NE(bad_limit.text.find("--time-limit"), std::string::npos) << bad_limit.text;
+  }
   fs::remove_all(dir);
 }
 
