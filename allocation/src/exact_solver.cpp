@@ -81,6 +81,19 @@ struct Deadline {
     stop.throw_if_requested();
     return at && std::chrono::steady_clock::now() >= *at;
   }
+  /// This deadline brought forward to `part` of the time it leaves from now (no cap: none).
+  Deadline share(double part) const {
+    Deadline out = *this;
+    if (!at) return out;
+    const auto now = std::chrono::steady_clock::now();
+    if (now < *at) out.at = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>((*at - now) * part);
+    return out;
+  }
+  /// Milliseconds left, at least a microsecond (for a sub-solve's own cap; 0: no cap).
+  double left_ms() const {
+    if (!at) return 0.0;
+    return std::max(1e-3, std::chrono::duration<double, std::milli>(*at - std::chrono::steady_clock::now()).count());
+  }
 };
 
 /// Bounds of the work an expanding level has not finished: its child being searched and
@@ -102,6 +115,8 @@ class Search {
 
   /// Root prices: every column listed by reduced value; agents ordered by their best one.
   void set_root_prices(std::vector<double> prices);
+  /// When the search must end besides its node cap, from now on.
+  void set_deadline(Deadline deadline) { deadline_ = deadline; }
   /// Re-prices the subtrees of the first levels from now on.
   void enable_repricing() { reprice_ = true; }
   /// Searches until done (true) or until `node_cap` nodes were spent in total (false).
@@ -409,22 +424,24 @@ SolveResult ExactSolver::solve(const WdpProblem& problem) {
     auto share = [&](double part) { return static_cast<std::int64_t>(static_cast<double>(past_plain) * part); };
     const std::int64_t priced_budget = moves ? kPlainBudget + share(kPricedShare) : limit;
     const std::int64_t cluster_budget = !moves ? 0 : share(groups_run ? kClusterShare : 1.0 - kPricedShare);
+    // Under a wall-clock cap the phases share the time left after the root as they share the
+    // nodes, so that a cap reached first does not leave the later phases nothing.
     if (limit > kPlainBudget) {
       priced->set_root_prices(std::move(root.prices));
       priced->enable_repricing();
+      if (moves) priced->set_deadline(deadline.share(kPricedShare));
       done = priced->run(priced_budget);
+      priced->set_deadline(deadline);
       bound = std::min(bound, priced->open_bound());
     }
     if (!done && cluster_budget > 0) {
+      const Deadline moves_end = groups_run ? deadline.share(kClusterShare / (1.0 - kPricedShare)) : deadline;
       const SubSolve sub = [&](const WdpProblem& round, std::int64_t budget) {
-        SolverDef def{.budget = budget, .time_limit_ms = 0.0, .stop = def_.stop};
-        if (deadline.at)
-          def.time_limit_ms = std::max(
-              1e-3, std::chrono::duration<double, std::milli>(*deadline.at - std::chrono::steady_clock::now()).count());
+        const SolverDef def{.budget = budget, .time_limit_ms = moves_end.left_ms(), .stop = def_.stop};
         return ExactSolver(def, false).solve(round);
       };
       const ClusterResult moved = improve_by_clusters(pool, priced->best_choice(), kClusters, cluster_budget, sub,
-                                                      [&] { return deadline.passed(); });
+                                                      [&] { return moves_end.passed(); });
       priced->offer(moved.packing);
       extra_work = moved.work;
     }

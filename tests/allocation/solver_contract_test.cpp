@@ -273,6 +273,46 @@ TYPED_TEST(SolverContract, ExhaustedBudgetOnManyAgentsReportsAValidBound) {
   }
 }
 
+// A wall-clock cap that ends a solve anywhere (at its first check, inside the search, the
+// moves or the group bound, which share the time left as they share nodes) still leaves a
+// packing and a valid bound: the budget is far beyond what the cap allows.
+TYPED_TEST(SolverContract, WallClockCapReportsAValidBound) {
+  Rng rng(91);
+  auto full = this->solver();
+  for (int i = 0; i < 4; ++i) {
+    const WdpProblem p = clustered_problem(rng, 10 + static_cast<int>(rng.below(4)),
+                                           14 + static_cast<int>(rng.below(8)), 30 + static_cast<int>(rng.below(40)));
+    const SolveResult best = full->solve(p);
+    ASSERT_EQ(best.status, SolveStatus::Optimal) << "instance " << i;
+    for (double cap : {1e-3, 2.0, 20.0}) {
+      auto capped =
+          make_solver(TypeParam::kName, SolverDef{.budget = std::int64_t{1} << 40, .time_limit_ms = cap, .stop = {}});
+      const SolveResult r = capped->solve(p);
+      ASSERT_NE(r.status, SolveStatus::Failed) << "instance " << i << " cap " << cap;
+      EXPECT_TRUE(feasible(p, r.chosen)) << "instance " << i << " cap " << cap;
+      EXPECT_NEAR(value_of(p, r.chosen), r.objective, 1e-6) << "instance " << i << " cap " << cap;
+      EXPECT_LE(r.objective, best.objective + 1e-6) << "instance " << i << " cap " << cap;
+      EXPECT_GE(r.bound, best.objective - 1e-6) << "instance " << i << " cap " << cap;
+      if (r.status == SolveStatus::Optimal) {
+        EXPECT_NEAR(r.objective, best.objective, 1e-6);
+      }
+    }
+  }
+  // A round too crowded to prove within the caps: the bound still covers the best packing a
+  // longer solve finds.
+  const WdpProblem hard = clustered_problem(rng, 16, 40, 200);
+  const SolveResult known = make_solver("exact", SolverDef{.budget = 100000, .stop = {}})->solve(hard);
+  for (double cap : {1.0, 40.0, 120.0}) {
+    auto capped =
+        make_solver(TypeParam::kName, SolverDef{.budget = std::int64_t{1} << 40, .time_limit_ms = cap, .stop = {}});
+    const SolveResult r = capped->solve(hard);
+    ASSERT_NE(r.status, SolveStatus::Failed) << "cap " << cap;
+    EXPECT_TRUE(feasible(hard, r.chosen)) << "cap " << cap;
+    EXPECT_GE(r.bound, known.objective - 1e-6) << "cap " << cap;
+    EXPECT_GE(r.bound, r.objective - 1e-6) << "cap " << cap;
+  }
+}
+
 // A combinatorial auction (goods = tasks 0-3, bidders = agents 0-3, each bidder wins at
 // most one of its XOR bids). Bidder 0: {0,1} 6, {2} 3, {0,1,2,3} 10; bidder 1: {1,2} 5, {3} 4;
 // bidder 2: {0} 3, {2,3} 6; bidder 3: {1} 2.5, {3} 4.2. Enumerating all 3*3*3*3 choices,
