@@ -12,6 +12,7 @@
 #include <cmath>
 #include <set>
 #include <stdexcept>
+#include <string>
 
 namespace mrta::allocation {
 namespace {
@@ -88,6 +89,21 @@ WdpProblem clustered_problem(Rng& rng, int agents, int tasks, int per_agent) {
     }
   }
   return p;
+}
+
+/// What a solve stopped short by its budget or a cap must still give, against the optimum
+/// `best`: a packing worth its objective, no more than the optimum, a bound covering the
+/// optimum, and Optimal only at it; `what` names the case in failures.
+void expect_honest_answer(const WdpProblem& p, const SolveResult& r, const SolveResult& best, const std::string& what) {
+  ASSERT_NE(r.status, SolveStatus::Failed) << what;
+  EXPECT_TRUE(feasible(p, r.chosen)) << what;
+  EXPECT_NEAR(value_of(p, r.chosen), r.objective, 1e-6) << what;
+  EXPECT_LE(r.objective, best.objective + 1e-6) << what;
+  EXPECT_GE(r.bound, best.objective - 1e-6) << what;
+  if (r.status == SolveStatus::Optimal) EXPECT_NEAR(r.objective, best.objective, 1e-6) << what;
+  const double gap = relative_gap(r);
+  EXPECT_GE(gap, 0.0) << what;
+  EXPECT_LE(gap, 1.0) << what;
 }
 
 /// A solver name as a type, for TYPED_TEST.
@@ -233,17 +249,8 @@ TYPED_TEST(SolverContract, ExhaustedBudgetReportsAValidBound) {
     const SolveResult best = full->solve(p);
     ASSERT_EQ(best.status, SolveStatus::Optimal) << "instance " << i;
     for (std::int64_t budget : {0, 1, 5, 50, 2000}) {
-      const SolveResult r = this->solver(budget)->solve(p);
-      ASSERT_NE(r.status, SolveStatus::Failed) << "instance " << i << " budget " << budget;
-      EXPECT_TRUE(feasible(p, r.chosen)) << "instance " << i << " budget " << budget;
-      EXPECT_LE(r.objective, best.objective + 1e-6) << "instance " << i << " budget " << budget;
-      EXPECT_GE(r.bound, best.objective - 1e-6) << "instance " << i << " budget " << budget;
-      if (r.status == SolveStatus::Optimal) {
-        EXPECT_NEAR(r.objective, best.objective, 1e-6);
-      }
-      const double gap = relative_gap(r);
-      EXPECT_GE(gap, 0.0);
-      EXPECT_LE(gap, 1.0);
+      expect_honest_answer(p, this->solver(budget)->solve(p), best,
+                           "instance " + std::to_string(i) + " budget " + std::to_string(budget));
     }
   }
 }
@@ -260,15 +267,8 @@ TYPED_TEST(SolverContract, ExhaustedBudgetOnManyAgentsReportsAValidBound) {
     const SolveResult best = full->solve(p);
     ASSERT_EQ(best.status, SolveStatus::Optimal) << "instance " << i;
     for (std::int64_t budget : {1500, 3000, 8000, 40000}) {
-      const SolveResult r = this->solver(budget)->solve(p);
-      ASSERT_NE(r.status, SolveStatus::Failed) << "instance " << i << " budget " << budget;
-      EXPECT_TRUE(feasible(p, r.chosen)) << "instance " << i << " budget " << budget;
-      EXPECT_NEAR(value_of(p, r.chosen), r.objective, 1e-6) << "instance " << i << " budget " << budget;
-      EXPECT_LE(r.objective, best.objective + 1e-6) << "instance " << i << " budget " << budget;
-      EXPECT_GE(r.bound, best.objective - 1e-6) << "instance " << i << " budget " << budget;
-      if (r.status == SolveStatus::Optimal) {
-        EXPECT_NEAR(r.objective, best.objective, 1e-6);
-      }
+      expect_honest_answer(p, this->solver(budget)->solve(p), best,
+                           "instance " + std::to_string(i) + " budget " + std::to_string(budget));
     }
   }
 }
@@ -287,15 +287,7 @@ TYPED_TEST(SolverContract, WallClockCapReportsAValidBound) {
     for (double cap : {1e-3, 2.0, 20.0}) {
       auto capped =
           make_solver(TypeParam::kName, SolverDef{.budget = std::int64_t{1} << 40, .time_limit_ms = cap, .stop = {}});
-      const SolveResult r = capped->solve(p);
-      ASSERT_NE(r.status, SolveStatus::Failed) << "instance " << i << " cap " << cap;
-      EXPECT_TRUE(feasible(p, r.chosen)) << "instance " << i << " cap " << cap;
-      EXPECT_NEAR(value_of(p, r.chosen), r.objective, 1e-6) << "instance " << i << " cap " << cap;
-      EXPECT_LE(r.objective, best.objective + 1e-6) << "instance " << i << " cap " << cap;
-      EXPECT_GE(r.bound, best.objective - 1e-6) << "instance " << i << " cap " << cap;
-      if (r.status == SolveStatus::Optimal) {
-        EXPECT_NEAR(r.objective, best.objective, 1e-6);
-      }
+      expect_honest_answer(p, capped->solve(p), best, "instance " + std::to_string(i) + " cap " + std::to_string(cap));
     }
   }
   // A round too crowded to prove within the caps: the bound still covers the best packing a
