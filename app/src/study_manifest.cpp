@@ -2,9 +2,8 @@
 
 #include "mrta/app/run_manifest.hpp"
 #include "mrta/core/error.hpp"
+#include "mrta/io/json_document.hpp"
 #include "mrta/io/json_writer.hpp"
-
-#include <yaml-cpp/yaml.h>
 
 #include <filesystem>
 #include <fstream>
@@ -53,14 +52,27 @@ std::string read_manifest_text(const std::string& dir) {
 std::vector<std::string> read_manifest_cells(const std::string& dir) {
   const std::string path = (fs::path(dir) / "study.json").string();
   const std::string text = read_manifest_text(dir);
+  // A study of 100 000 cells writes a manifest of about 40 MB: the JSON reader takes it in
+  // about a second, where a YAML parser took 9 s and 1.6 GB.
+  const io::JsonDocument doc = io::JsonDocument::parse(text, path);
+  const io::JsonValue root = doc.root();
+  auto malformed = [&](const io::JsonValue& at, const std::string& what) {
+    throw InputError(path, at.line(), at.column(), "malformed manifest: " + what);
+  };
+  const auto cells = root.find("cells");
+  if (!cells) malformed(root, "no 'cells' list");
+  if (!cells->is_array()) malformed(*cells, "'cells' must be a list, got " + cells->describe());
   std::vector<std::string> names;
-  try {
-    const YAML::Node root = YAML::Load(text);  // JSON is YAML
-    for (const YAML::Node& cell : root["cells"]) names.push_back(cell["name"].as<std::string>());
-  } catch (const YAML::Exception& e) {
-    throw InputError(path, "malformed manifest: " + e.msg);
+  names.reserve(cells->size());
+  for (std::size_t i = 0; i < cells->size(); ++i) {
+    const io::JsonValue cell = cells->item(i);
+    const auto name = cell.find("name");
+    if (!name) malformed(cell, "cells[" + std::to_string(i) + "] has no 'name'");
+    if (name->kind() != io::JsonValue::Kind::String)
+      malformed(*name, "cells[" + std::to_string(i) + "].name must be a string, got " + name->describe());
+    names.emplace_back(name->text());
   }
-  if (names.empty()) throw InputError(path, "malformed manifest: no cells");
+  if (names.empty()) malformed(*cells, "no cells");
   return names;
 }
 

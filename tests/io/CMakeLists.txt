@@ -3,4 +3,3 @@ mrta_add_test(test_io
           text_format_test.cpp png_codec_test.cpp largest_allocation.cpp round_reader_test.cpp
           json_document_test.cpp
   LIBS mrta_io yaml-cpp)
-target_include_directories(test_io PRIVATE ${PROJECT_SOURCE_DIR}/engine/io/src)

@@ -1,6 +1,6 @@
 // The JSON tree: every kind of value read back with its place, escapes resolved, and each kind
 // of malformed text refused at the character that does not fit.
-#include "json_document.hpp"
+#include "mrta/io/json_document.hpp"
 
 #include "mrta/core/error.hpp"
 

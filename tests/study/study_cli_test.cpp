@@ -19,6 +19,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -414,6 +415,21 @@ TEST(StudyCli, MergeRefusesMismatchedFolders) {
   EXPECT_NE(o.text.find("tasks.csv: exists in one of"), std::string::npos) << o.text;
   o = run("merge " + (base / "nothing").string() + " --out " + (base / "m").string());
   EXPECT_EQ(o.status, 2) << o.text;
+  // A damaged manifest is refused at its place.
+  fs::copy_file(base / "a/tasks.csv", base / "b/tasks.csv", fs::copy_options::overwrite_existing);
+  const std::vector<std::pair<std::string, std::string>> manifests = {
+      {R"({"cells": [{"nam": "x"}]})", "study.json:1:12: malformed manifest: cells[0] has no 'name'"},
+      {R"({"cells": [{"name": 5}]})", "study.json:1:21: malformed manifest: cells[0].name must be a string, got '5'"},
+      {R"({"cells": []})", "study.json:1:11: malformed manifest: no cells"},
+      {R"({"cell": []})", "study.json:1:1: malformed manifest: no 'cells' list"},
+      {"{\"cells\": [\n", "study.json:2:1: JSON syntax error: the text ends"},
+  };
+  for (const auto& [text, expected] : manifests) {
+    std::ofstream(base / "b/study.json") << text;
+    o = run("merge " + (base / "a").string() + " " + (base / "b").string() + " --out " + (base / "m").string());
+    EXPECT_EQ(o.status, 2) << text << "\n" << o.text;
+    EXPECT_NE(o.text.find(expected), std::string::npos) << text << "\n" << o.text;
+  }
   fs::remove_all(base);
 }
 

@@ -1,7 +1,7 @@
 // The JSON tree and its parser: a recursive descent over the text, one pass, with the items of
 // the containers still open kept on one shared stack and moved into the tree, contiguous, when
 // their container closes.
-#include "json_document.hpp"
+#include "mrta/io/json_document.hpp"
 
 #include "mrta/core/error.hpp"
 

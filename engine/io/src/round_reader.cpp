@@ -5,9 +5,9 @@
 // a silent default.
 #include "mrta/io/round_reader.hpp"
 
-#include "json_document.hpp"
 #include "mrta/core/error.hpp"
 #include "mrta/io/did_you_mean.hpp"
+#include "mrta/io/json_document.hpp"
 #include "yaml_document.hpp"
 
 #include <algorithm>
