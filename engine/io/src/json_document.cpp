@@ -64,6 +64,41 @@ std::string JsonValue::describe() const {
 
 // ---- parsing ----
 
+namespace {
+
+// Scans a number as JSON writes it from s[i]: on success i is past it, `integral` tells a
+// number without fraction or exponent, and the result is null; else i is where it went wrong
+// and the result says what.
+const char* scan_number(std::string_view s, std::size_t& i, bool& integral) {
+  const auto digits = [&] {
+    const std::size_t from = i;
+    while (i < s.size() && s[i] >= '0' && s[i] <= '9') ++i;
+    return i - from;
+  };
+  if (i < s.size() && s[i] == '-') ++i;
+  if (i < s.size() && s[i] == '0') {
+    ++i;
+    if (i < s.size() && s[i] >= '0' && s[i] <= '9') return "a number has a leading zero";
+  } else if (digits() == 0) {
+    return "a number needs digits";
+  }
+  integral = true;
+  if (i < s.size() && s[i] == '.') {
+    ++i;
+    integral = false;
+    if (digits() == 0) return "a number needs digits after '.'";
+  }
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    integral = false;
+    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+    if (digits() == 0) return "a number needs digits in its exponent";
+  }
+  return nullptr;
+}
+
+}  // namespace
+
 class JsonParser {
  public:
   JsonParser(std::string_view text, const std::string& source, StopToken stop, JsonDocument& doc)
@@ -149,30 +184,8 @@ class JsonParser {
   std::uint32_t number() {
     const std::uint32_t n = make(Kind::Number);
     const std::size_t begin = pos_;
-    const auto digits = [&] {
-      const std::size_t from = pos_;
-      while (pos_ < s_.size() && s_[pos_] >= '0' && s_[pos_] <= '9') ++pos_;
-      return pos_ - from;
-    };
-    if (s_[pos_] == '-') ++pos_;
-    if (pos_ < s_.size() && s_[pos_] == '0') {
-      ++pos_;
-      if (pos_ < s_.size() && s_[pos_] >= '0' && s_[pos_] <= '9') fail_here("a number has a leading zero");
-    } else if (digits() == 0) {
-      fail_here("a number needs digits");
-    }
     bool integral = true;
-    if (pos_ < s_.size() && s_[pos_] == '.') {
-      ++pos_;
-      integral = false;
-      if (digits() == 0) fail_here("a number needs digits after '.'");
-    }
-    if (pos_ < s_.size() && (s_[pos_] == 'e' || s_[pos_] == 'E')) {
-      ++pos_;
-      integral = false;
-      if (pos_ < s_.size() && (s_[pos_] == '+' || s_[pos_] == '-')) ++pos_;
-      if (digits() == 0) fail_here("a number needs digits in its exponent");
-    }
+    if (const char* wrong = scan_number(s_, pos_, integral)) fail_here(wrong);
     auto& node = doc_.nodes_[n];
     node.flag = integral;
     node.begin = static_cast<std::uint32_t>(doc_.text_.size());
@@ -347,38 +360,6 @@ JsonDocument JsonDocument::parse(std::string_view text, const std::string& sourc
 
 // ---- from a YAML tree ----
 
-namespace {
-
-// True when `s` is a number as JSON writes it; `integral` when without fraction or exponent.
-bool json_number(std::string_view s, bool& integral) {
-  std::size_t i = 0;
-  const auto digits = [&] {
-    const std::size_t from = i;
-    while (i < s.size() && s[i] >= '0' && s[i] <= '9') ++i;
-    return i - from;
-  };
-  if (i < s.size() && s[i] == '-') ++i;
-  if (i < s.size() && s[i] == '0')
-    ++i;
-  else if (digits() == 0)
-    return false;
-  integral = true;
-  if (i < s.size() && s[i] == '.') {
-    ++i;
-    integral = false;
-    if (digits() == 0) return false;
-  }
-  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
-    ++i;
-    integral = false;
-    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
-    if (digits() == 0) return false;
-  }
-  return i == s.size();
-}
-
-}  // namespace
-
 class YamlToJson {
  public:
   YamlToJson(JsonDocument& doc, StopToken stop) : doc_(doc), stop_(stop) {}
@@ -412,7 +393,8 @@ class YamlToJson {
         kind = Kind::Bool;
         flag = s[0] == 't' || s[0] == 'T';
       } else {
-        kind = plain && json_number(s, flag) ? Kind::Number : Kind::String;
+        std::size_t end = 0;
+        kind = plain && scan_number(s, end, flag) == nullptr && end == s.size() ? Kind::Number : Kind::String;
         begin = static_cast<std::uint32_t>(doc_.text_.size());
         count = static_cast<std::uint32_t>(s.size());
         doc_.text_ += s;
