@@ -183,7 +183,7 @@ bool looks_like_json(const std::string& text) {
 }  // namespace
 
 RoundFile parse_round(const std::string& text, const std::string& source, StopToken stop) {
-  if (text.size() > kRoundFile.max_bytes) throw InputError(source, "round file is larger than 1024 MiB");
+  check_document_size(text, source, kRoundFile);
   if (looks_like_json(text)) return RoundReader(source, stop).read(JsonDocument::parse(text, source, stop).root());
   const JsonDocument doc = with_yaml_errors_located(
       source, [&] { return JsonDocument::from_yaml(parse_document(text, source, kRoundFile, stop), stop); });

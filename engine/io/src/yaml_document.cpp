@@ -239,9 +239,13 @@ std::string read_document(const std::string& path, const DocumentKind& kind) {
   return text;
 }
 
+void check_document_size(const std::string& text, const std::string& source, const DocumentKind& kind) {
+  if (text.size() > kind.max_bytes) throw InputError(source, too_large(kind));
+}
+
 YAML::Node parse_document(const std::string& text, const std::string& source, const DocumentKind& kind,
                           StopToken stop) {
-  if (text.size() > kind.max_bytes) throw InputError(source, too_large(kind));
+  check_document_size(text, source, kind);
   YAML::Node root = load(text, source);
   TreeCheck(source, text.size(), stop).run(root);
   return root;

@@ -33,6 +33,9 @@ inline constexpr int kMaxYamlDepth = 500;
 /// a regular file, is larger than `kind.max_bytes` (checked before reading) or cannot be read.
 std::string read_document(const std::string& path, const DocumentKind& kind);
 
+/// Throws mrta::InputError naming `source` when `text` is larger than `kind.max_bytes`.
+void check_document_size(const std::string& text, const std::string& source, const DocumentKind& kind);
+
 /// Parses `text` into a tree. Throws mrta::InputError naming `source` for a text over
 /// `kind.max_bytes`, a YAML syntax error (at its line and column), and a tree that, its
 /// aliases expanded, exceeds node_budget, scalar_budget or kMaxYamlDepth (at the value whose
