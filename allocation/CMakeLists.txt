@@ -11,6 +11,7 @@ add_library(mrta_allocation
   src/solver_registry.cpp
   src/set_packing.cpp
   src/lagrangian.cpp
+  src/lp_branch.cpp
   src/lp_relaxation.cpp
   src/clique_cuts.cpp
   src/local_search.cpp

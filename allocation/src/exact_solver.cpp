@@ -26,6 +26,7 @@
 #include "group_bound.hpp"
 #include "lagrangian.hpp"
 #include "local_search.hpp"
+#include "lp_branch.hpp"
 #include "lp_relaxation.hpp"
 #include "memo_table.hpp"
 #include "set_packing.hpp"
@@ -61,6 +62,11 @@ constexpr double kClusterShare = 0.25;
 constexpr int kGroupMaxAgents = 32;
 constexpr GroupBoundDef kGroups{8, 200, 1000, 0.5};
 constexpr std::int64_t kGroupMinBudget = 10000;  // the group bound runs when at least this much budget is left
+// Rounds of many agents with few columns each (a combinatorial auction's bidders) go from the
+// root to an LP-based branch and bound (lp_branch.hpp) instead: the search over agents is as
+// deep as the agents are many, and there the LP is close to integral (docs/performance.md).
+constexpr int kLpBranchColumnsPerAgent = 64;  // columns per agent at most, on average
+constexpr LpBranchDef kLpBranch{100000, 20};
 
 /// Task prices of one subtree and what follows from them.
 struct Pricing {
@@ -331,15 +337,6 @@ void Search::expand(std::size_t level, double gained) {
   if (!stopped_) open_.pop_back();
 }
 
-/// Reduced values v_j - p(B_j) of every pool column.
-std::vector<double> reduced_values(const ColumnPool& pool, const std::vector<double>& p) {
-  std::vector<double> reduced = pool.value;
-  for (std::size_t c = 0; c < reduced.size(); ++c) {
-    for (int t : pool.tasks_of(static_cast<int>(c))) reduced[c] -= p[static_cast<std::size_t>(t)];
-  }
-  return reduced;
-}
-
 /// Root prices over `pool`, and their bound: the LP duals when Clp solves the relaxation,
 /// else a long descent. Incumbents are offered on the way: the LP solution rounded (columns
 /// by decreasing x, then by reduced value), the LP dive's packing, and the descent's picks
@@ -357,12 +354,7 @@ Descent root_prices(const ColumnPool& pool, const LpSolution& lp, Search& search
     search.offer(pack_greedily(pool, all, reduced_values(pool, p)));
   };
   if (lp.solved) {
-    const std::vector<double> reduced = reduced_values(pool, lp.prices);
-    double spread = 1.0;
-    for (double r : reduced) spread = std::max(spread, 4.0 * std::abs(r));
-    std::vector<double> key(reduced.size());
-    for (std::size_t c = 0; c < key.size(); ++c) key[c] = lp.x[c] * spread + reduced[c];
-    search.offer(pack_greedily(pool, all, key));
+    search.offer(round_lp(pool, lp.x, lp.prices));
     search.offer(lp.dive);
     Descent d = descend(
         pool, pool.by_agent, lp.prices, kLpDescent, [&] { return search.best(); }, heuristics);
@@ -414,55 +406,72 @@ SolveResult ExactSolver::solve(const WdpProblem& problem) {
     last = &*priced;
     Descent root = root_prices(rows, *lp, *priced);
     bound = root.bound;
-    // Rounds of more agents than a cluster, with a gap at the root worth closing, keep part
-    // of the budget for cluster moves: past the root, the priced search rarely proves such a
-    // round, and its incumbents improve less per node than those of the moves
-    // (docs/performance.md).
     const std::int64_t past_plain = std::max<std::int64_t>(limit - kPlainBudget, 0);
-    const bool moves = pool.agents > kClusters.agents && bound > 0.0 && (bound - priced->best()) / bound > kClusterGap;
-    const bool groups_run = moves && lp->solved && pool.agents <= kGroupMaxAgents;
-    auto share = [&](double part) { return static_cast<std::int64_t>(static_cast<double>(past_plain) * part); };
-    const std::int64_t priced_budget = moves ? kPlainBudget + share(kPricedShare) : limit;
-    const std::int64_t cluster_budget = !moves ? 0 : share(groups_run ? kClusterShare : 1.0 - kPricedShare);
-    // Under a wall-clock cap the phases share the time left after the root as they share the
-    // nodes, so that a cap reached first does not leave the later phases nothing.
-    if (limit > kPlainBudget) {
-      priced->set_root_prices(std::move(root.prices));
-      priced->enable_repricing();
-      if (moves) priced->set_deadline(deadline.share(kPricedShare));
-      done = priced->run(priced_budget);
-      priced->set_deadline(deadline);
-      bound = std::min(bound, priced->open_bound());
+    std::optional<LpBranchResult> branched;
+    if (lp->solved && past_plain > 0 && pool.agents > kClusters.agents &&
+        pool.value.size() <=
+            static_cast<std::size_t>(kLpBranchColumnsPerAgent) * static_cast<std::size_t>(pool.agents)) {
+      branched =
+          lp_branch_and_bound(rows, priced->best_choice(), kLpBranch, past_plain, [&] { return deadline.passed(); });
+      if (!branched->solved) branched.reset();
     }
-    if (!done && cluster_budget > 0) {
-      const Deadline moves_end = groups_run ? deadline.share(kClusterShare / (1.0 - kPricedShare)) : deadline;
-      const SubSolve sub = [&](const WdpProblem& round, std::int64_t budget) {
-        const SolverDef def{.budget = budget, .time_limit_ms = moves_end.left_ms(), .stop = def_.stop};
-        return ExactSolver(def, false).solve(round);
-      };
-      const ClusterResult moved = improve_by_clusters(pool, priced->best_choice(), kClusters, cluster_budget, sub,
-                                                      [&] { return moves_end.passed(); });
-      priced->offer(moved.packing);
-      extra_work = moved.work;
-    }
-    if (!done) priced->offer(improve_packing(rows, priced->best_choice(), kImprovePasses, kImproveCandidates));
-    // What is left of the budget goes to a bound exact within groups of agents: past the
-    // root, nothing else lowers the bound of such rounds.
-    const std::int64_t left = limit - priced->nodes() - extra_work;
-    if (!done && groups_run && left >= kGroupMinBudget) {
-      const GroupBound groups =
-          group_bound(rows, lp->x, lp->prices, priced->best_choice(), kGroups, left, [&] { return deadline.passed(); });
-      extra_work += groups.work;
-      priced->offer(groups.packing);
-      bound = std::min(bound, groups.bound);
-    }
-    // Whatever the moves and the group bound left goes back to the priced search, which
-    // starts again from the root with their incumbent (rounds of a dozen agents are often
-    // proved this way).
-    if (!done && moves && limit > kPlainBudget && limit - extra_work > priced->nodes() &&
-        bound > priced->best() + kTolerance) {
-      done = priced->run(limit - extra_work);
-      bound = std::min(bound, priced->open_bound());
+    if (branched) {
+      priced->offer(branched->packing);
+      extra_work = branched->work;
+      bound = std::min(bound, branched->bound);
+      done = branched->proved;
+      if (!done) priced->offer(improve_packing(rows, priced->best_choice(), kImprovePasses, kImproveCandidates));
+    } else {
+      // Rounds of more agents than a cluster, with a gap at the root worth closing, keep part
+      // of the budget for cluster moves: past the root, the priced search rarely proves such a
+      // round, and its incumbents improve less per node than those of the moves
+      // (docs/performance.md).
+      const bool moves =
+          pool.agents > kClusters.agents && bound > 0.0 && (bound - priced->best()) / bound > kClusterGap;
+      const bool groups_run = moves && lp->solved && pool.agents <= kGroupMaxAgents;
+      auto share = [&](double part) { return static_cast<std::int64_t>(static_cast<double>(past_plain) * part); };
+      const std::int64_t priced_budget = moves ? kPlainBudget + share(kPricedShare) : limit;
+      const std::int64_t cluster_budget = !moves ? 0 : share(groups_run ? kClusterShare : 1.0 - kPricedShare);
+      // Under a wall-clock cap the phases share the time left after the root as they share the
+      // nodes, so that a cap reached first does not leave the later phases nothing.
+      if (limit > kPlainBudget) {
+        priced->set_root_prices(std::move(root.prices));
+        priced->enable_repricing();
+        if (moves) priced->set_deadline(deadline.share(kPricedShare));
+        done = priced->run(priced_budget);
+        priced->set_deadline(deadline);
+        bound = std::min(bound, priced->open_bound());
+      }
+      if (!done && cluster_budget > 0) {
+        const Deadline moves_end = groups_run ? deadline.share(kClusterShare / (1.0 - kPricedShare)) : deadline;
+        const SubSolve sub = [&](const WdpProblem& round, std::int64_t budget) {
+          const SolverDef def{.budget = budget, .time_limit_ms = moves_end.left_ms(), .stop = def_.stop};
+          return ExactSolver(def, false).solve(round);
+        };
+        const ClusterResult moved = improve_by_clusters(pool, priced->best_choice(), kClusters, cluster_budget, sub,
+                                                        [&] { return moves_end.passed(); });
+        priced->offer(moved.packing);
+        extra_work = moved.work;
+      }
+      if (!done) priced->offer(improve_packing(rows, priced->best_choice(), kImprovePasses, kImproveCandidates));
+      // What is left of the budget goes to a bound exact within groups of agents: past the
+      // root, nothing else lowers the bound of such rounds.
+      const std::int64_t left = limit - priced->nodes() - extra_work;
+      if (!done && groups_run && left >= kGroupMinBudget) {
+        const GroupBound groups = group_bound(rows, lp->x, lp->prices, priced->best_choice(), kGroups, left,
+                                              [&] { return deadline.passed(); });
+        extra_work += groups.work;
+        priced->offer(groups.packing);
+        bound = std::min(bound, groups.bound);
+      }
+      // Whatever the moves and the group bound left goes back to the priced search, which
+      // starts again from the root with their incumbent (rounds of a dozen agents are often
+      // proved this way).
+      if (!done && moves && limit > kPlainBudget && limit - extra_work > priced->nodes() &&
+          bound > priced->best() + kTolerance) {
+        done = priced->run(limit - extra_work);
+        bound = std::min(bound, priced->open_bound());
+      }
     }
   }
   for (int c : last->best_choice()) result.chosen.push_back(pool.original[static_cast<std::size_t>(c)]);

@@ -100,6 +100,14 @@ Descent descend(const ColumnPool& pool, const AgentLists& lists, std::vector<dou
   return best;
 }
 
+std::vector<double> reduced_values(const ColumnPool& pool, const std::vector<double>& p) {
+  std::vector<double> reduced = pool.value;
+  for (std::size_t c = 0; c < reduced.size(); ++c) {
+    for (int t : pool.tasks_of(static_cast<int>(c))) reduced[c] -= p[static_cast<std::size_t>(t)];
+  }
+  return reduced;
+}
+
 std::vector<int> pack_greedily(const ColumnPool& pool, std::vector<int> columns, const std::vector<double>& key) {
   std::stable_sort(columns.begin(), columns.end(),
                    [&](int a, int b) { return key[static_cast<std::size_t>(a)] > key[static_cast<std::size_t>(b)]; });

@@ -84,6 +84,9 @@ Descent descend(const ColumnPool& pool, const AgentLists& lists, std::vector<dou
                 const std::function<double()>& target,
                 const std::function<void(const std::vector<double>&, const std::vector<int>&, int)>& on_picks);
 
+/// Reduced values v_j - p(B_j) of every pool column.
+std::vector<double> reduced_values(const ColumnPool& pool, const std::vector<double>& p);
+
 /// Packs `columns` greedily by decreasing `key` (ties: lower index first), skipping any that
 /// shares a task or an agent with those taken.
 std::vector<int> pack_greedily(const ColumnPool& pool, std::vector<int> columns, const std::vector<double>& key);

@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 namespace mrta::allocation {
 
@@ -227,6 +228,17 @@ std::vector<int> dive(ClpSimplex lp, const std::vector<int>& pool_of, const Colu
 }
 
 }  // namespace
+
+std::vector<int> round_lp(const ColumnPool& pool, const std::vector<double>& x, const std::vector<double>& prices) {
+  const std::vector<double> reduced = reduced_values(pool, prices);
+  double spread = 1.0;
+  for (double r : reduced) spread = std::max(spread, 4.0 * std::abs(r));
+  std::vector<double> key(reduced.size());
+  for (std::size_t c = 0; c < key.size(); ++c) key[c] = x[c] * spread + reduced[c];
+  std::vector<int> all(pool.value.size());
+  std::iota(all.begin(), all.end(), 0);
+  return pack_greedily(pool, std::move(all), key);
+}
 
 LpSolution solve_lp_relaxation(const ColumnPool& pool, const LpDef& def) {
   LpSolution out;

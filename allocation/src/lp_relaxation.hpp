@@ -39,4 +39,8 @@ struct LpSolution {
 /// never conflicts with one at 1.
 LpSolution solve_lp_relaxation(const ColumnPool& pool, const LpDef& def);
 
+/// An LP solution rounded to a packing: every column by decreasing x (per pool column), then by
+/// reduced value at `prices` (per pool row), each taken when it fits.
+std::vector<int> round_lp(const ColumnPool& pool, const std::vector<double>& x, const std::vector<double>& prices);
+
 }  // namespace mrta::allocation

@@ -1,6 +1,7 @@
 // The group-decomposition bound (group_bound.hpp): odd cycles that the LP and clique cuts
 // cannot close, the groups it forms, and validity against brute force.
 #include "group_bound.hpp"
+#include "lp_relaxation.hpp"
 #include "mrta/allocation/winner_solver.hpp"
 #include "mrta/core/rng.hpp"
 #include "set_packing.hpp"
@@ -8,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -120,7 +122,7 @@ TEST(GroupBound, NeverBelowTheOptimumAndExactForOneGroup) {
 // many for the search to finish in its share of the budget, and cluster moves end early
 // (each agent's related agents are its two neighbours); what is left goes to the group
 // bound, which is exact on every cycle (groups of 7), so the round ends proved optimal.
-TEST(GroupBound, ProvesTheExactSolversRoundWhenTheLpCannot) {
+TEST(GroupBound, ClosesARoundThatTheLpAndItsCutsCannot) {
   Rng rng(7);
   WdpProblem p{28, 28, {}};
   double optimum = 0.0;
@@ -142,16 +144,25 @@ TEST(GroupBound, ProvesTheExactSolversRoundWhenTheLpCannot) {
   EXPECT_NEAR(r.objective, optimum, 1e-9);
   EXPECT_NEAR(r.bound, optimum, 1e-6);
   EXPECT_LE(r.nodes, budget + 2);
-  // With too little budget left for the group bound (10000 nodes) the round stays unproved,
-  // with twice that it is proved in a fraction of the nodes: the group bound proved it.
-  const SolveResult small = make_solver("exact", SolverDef{.budget = 10000, .stop = {}})->solve(p);
-  EXPECT_EQ(small.status, SolveStatus::Feasible);
-  EXPECT_GT(small.bound, optimum + 1e-6);
-  EXPECT_LE(small.objective, optimum + 1e-9);
-  const SolveResult enough = make_solver("exact", SolverDef{.budget = 20000, .stop = {}})->solve(p);
-  EXPECT_EQ(enough.status, SolveStatus::Optimal);
-  EXPECT_NEAR(enough.bound, optimum, 1e-6);
-  EXPECT_LT(enough.nodes, small.nodes);
+  // The LP with clique cuts stays above the optimum (each seven-cycle splits); the group
+  // bound from its solution closes the gap. (The exact solver sends a round of two columns an
+  // agent to its LP branch and bound, lp_branch.hpp, which proves it too.)
+  const ColumnPool pool = fixtures::pool_of_all(p);
+  const LpSolution lp = solve_lp_relaxation(pool, LpDef{100000, 10, 1500, CliqueDef{0.02, 100, 300}, false});
+  ASSERT_TRUE(lp.solved);
+  EXPECT_GT(lp.bound, optimum + 1e-6);
+  const GroupBound g =
+      group_bound(lp.pool, lp.x, lp.prices, {}, GroupBoundDef{8, 200, 1000, 0.5}, 1000000, fixtures::never);
+  EXPECT_TRUE(g.converged);
+  EXPECT_NEAR(g.bound, optimum, 1e-6);
+  EXPECT_NEAR(packing_value(p,
+                            [&] {
+                              std::vector<int> chosen;
+                              for (int c : g.packing) chosen.push_back(pool.original[static_cast<std::size_t>(c)]);
+                              std::sort(chosen.begin(), chosen.end());
+                              return chosen;
+                            }()),
+              optimum, 1e-9);
 }
 
 }  // namespace
