@@ -1,7 +1,7 @@
-// Winner determination on real rounds: every round file (`mrtasim run --dump-rounds`) in the
-// given folders is solved by each solver, in one process and one run, so that solvers are
-// compared on the same instances. Writes one CSV row per (round, solver) and prints a
-// summary per (folder, solver): median, p95 and max time, optimal rounds, worst gap.
+// Winner determination on real rounds: every round file (`mrtasim run --dump-rounds`) and
+// every CATS auction (docs/outputs.md) in the given folders is solved by each solver, in one process and one run, so
+// that solvers are compared on the same instances. Writes one CSV row per (round, solver) and prints a summary per
+// (folder, solver): median, p95 and max time, optimal rounds, worst gap.
 //
 //   bench_rounds [--solvers exact,cbc] [--budget N] [--time-limit MS] [--repeat R] [--out FILE] DIR...
 //
@@ -16,6 +16,7 @@
 #include "mrta/allocation/winner_solver.hpp"
 #include "mrta/app/round_program.hpp"
 #include "mrta/core/error.hpp"
+#include "mrta/io/cats_reader.hpp"
 #include "mrta/io/round_reader.hpp"
 #include "mrta/io/text_format.hpp"
 
@@ -28,6 +29,7 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace {
@@ -84,13 +86,26 @@ bool is_round_file(const fs::path& p) {
          stem.find_first_not_of("0123456789", 6) == std::string::npos;
 }
 
+// A combinatorial auction in the CATS format (*.txt, *.cats; docs/outputs.md), so that a CATS
+// suite is benchmarked the same way.
+bool is_cats_file(const fs::path& p) {
+  if (p.extension() != ".txt" && p.extension() != ".cats") return false;
+  std::ifstream in(p, std::ios::binary);
+  std::string head(4096, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  return mrta::io::looks_like_cats(head);
+}
+
 std::vector<fs::path> round_files(const std::string& dir) {
   std::vector<fs::path> out;
   for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file() && is_round_file(e.path())) out.push_back(e.path());
+    if (e.is_regular_file() && (is_round_file(e.path()) || is_cats_file(e.path()))) out.push_back(e.path());
+  // Rounds by run and time, auctions by name.
   auto key = [](const fs::path& p) {
     const std::string stem = p.stem().string();
-    return std::make_pair(p.parent_path().string(), std::stoll(stem.substr(stem.find('-') + 1)));
+    const long long t = is_round_file(p) ? std::stoll(stem.substr(stem.find('-') + 1)) : -1;
+    return std::make_tuple(p.parent_path().string(), t, p.filename().string());
   };
   std::sort(out.begin(), out.end(), [&](const fs::path& a, const fs::path& b) { return key(a) < key(b); });
   return out;

@@ -3,6 +3,7 @@
 #   OUT/<target>.csv        each Google Benchmark target (bench/bench_*.cpp), its CSV output
 #   OUT/rounds.csv          winner determination per real 4x50 round: exact and CBC on the same rounds
 #   OUT/rounds_large.csv    the same for the 16x200 and 50x500 rounds (exact; a 20000-node budget)
+#   OUT/rounds_auctions.csv the same for combinatorial auctions in the CATS format (exact and CBC)
 #   OUT/rounds_summary.csv  per workload and solver: median, p95, max ms, optimal rounds, worst gap
 #   OUT/machine.txt         what it ran on (cores, CPU, commit)
 # Usage: bash tools/bench.sh [--build DIR] [--out DIR] [--quick] [--no-build] [--rounds DIR]
@@ -78,6 +79,18 @@ quick_steps=()
 [ "$quick" = 1 ] && quick_steps=(--set mission.max_steps=100)
 dump 4x50 1 "$here/scenarios/paper/s1_map_a.yaml" "${quick_steps[@]}"
 "$build/bench/bench_rounds" --solvers exact,cbc --out "$out/rounds.csv" "$rounds/4x50" >"$out/rounds_summary.csv"
+# Combinatorial auctions in the CATS format (tools/cats_legacy.py): the legacy distributions
+# at 100 goods and 500 bids, single bids and bidders of 4 bids, exact and CBC on each.
+auctions="$rounds/auctions"
+if [ ! -d "$auctions" ]; then
+  count=2
+  [ "$quick" = 1 ] && count=1
+  /usr/bin/python3 "$here/tools/cats_legacy.py" --out "$auctions" --goods 100 --bids 500 --count "$count"
+  /usr/bin/python3 "$here/tools/cats_legacy.py" --out "$auctions" --goods 100 --bids 500 --count "$count" \
+    --per-bidder 4 --dist L3,L4,L6
+fi
+"$build/bench/bench_rounds" --solvers exact,cbc --out "$out/rounds_auctions.csv" "$auctions" |
+  tail -n +2 >>"$out/rounds_summary.csv"
 if [ "$quick" = 0 ]; then
   # The large rounds with the bench scenarios' budget (20000 nodes). CBC needs minutes per
   # such round (docs/performance.md); MRTA_BENCH_CBC_LARGE=1 includes it anyway.

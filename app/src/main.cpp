@@ -169,7 +169,7 @@ void add_solve(CLI::App& app, Commands& commands) {
   CLI::App* c = nullptr;
   auto& a = declare<SolveArgs>(app, commands, "solve", "Solve a dumped round's winner determination again", c,
                                [](const SolveArgs& args) { return solve_command(args, std::cout); });
-  c->add_option("round", a.round, "Round JSON (run --dump-rounds; docs/outputs.md)")->required();
+  c->add_option("round", a.round, "Round file (run --dump-rounds) or CATS auction; docs/outputs.md")->required();
   c->add_option("--solver", a.solver, "A winner solver (see methods; default: the fallback one)");
   c->add_option("--budget", a.budget, "Work units (search nodes)")->capture_default_str();
   c->add_option("--time-limit", a.time_limit_ms,

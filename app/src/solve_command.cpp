@@ -31,11 +31,13 @@ int dense(const std::vector<std::int32_t>& sorted, std::int32_t id) {
   return static_cast<int>(std::lower_bound(sorted.begin(), sorted.end(), id) - sorted.begin());
 }
 
+// A bid by its index in the file; a CATS bid by its own number, as a bidder's bid on goods.
 void print_bid(std::ostream& out, const io::RoundFile& round, int bid) {
   const io::RoundBid& b = round.bids[static_cast<std::size_t>(bid)];
-  out << "bid " << bid << ": agent " << b.agent << ", tasks [";
+  out << "bid " << (round.cats ? b.number : bid) << (round.cats ? ": bidder " : ": agent ") << b.agent
+      << (round.cats ? ", goods [" : ", tasks [");
   for (std::size_t k = 0; k < b.tasks.size(); ++k) out << (k ? ", " : "") << b.tasks[k];
-  out << "], utility " << io::format_number(b.utility) << "\n";
+  out << (round.cats ? "], price " : "], utility ") << io::format_number(b.utility) << "\n";
 }
 
 }  // namespace
@@ -73,9 +75,14 @@ int solve_command(const SolveArgs& args, std::ostream& out) {
   const auto t0 = std::chrono::steady_clock::now();
   const allocation::SolveResult result = solver->solve(program.problem);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  out << "round: " << args.round << " (time " << round.time << "): " << round.agents.size() << " agents, "
-      << round.tasks.size() << " tasks, " << round.bids.size() << " bids, " << program.problem.columns.size()
-      << " columns\n";
+  if (round.cats)
+    out << "auction: " << args.round << " (CATS, " << round.goods << " goods, " << round.dummy_goods
+        << " dummy): " << round.agents.size() << " bidders, " << round.tasks.size() << " goods in bids, "
+        << round.bids.size() << " bids, " << program.problem.columns.size() << " columns\n";
+  else
+    out << "round: " << args.round << " (time " << round.time << "): " << round.agents.size() << " agents, "
+        << round.tasks.size() << " tasks, " << round.bids.size() << " bids, " << program.problem.columns.size()
+        << " columns\n";
   out << "solver: " << name << ", budget " << args.budget;
   if (args.time_limit_ms > 0.0) out << ", time limit " << io::format_number(args.time_limit_ms) << " ms";
   out << "\n";

@@ -8,6 +8,7 @@ add_library(mrta_io
   src/schema.cpp
   src/overrides.cpp
   src/study_loader.cpp
+  src/cats_reader.cpp
   src/round_reader.cpp
   src/json_document.cpp
   src/yaml_document.cpp

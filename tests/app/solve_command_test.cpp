@@ -109,6 +109,39 @@ TEST(SolveCommand, CombinatorialAuctionKnownOptimumWithEverySolver) {
   fs::remove_all(dir);
 }
 
+// The same kind of auction in the CATS format: bidder 0 (dummy good 4) bids 10 on {0, 1}
+// and 9 on {2, 3}, bidder 1 (dummy 5) 8 on {2, 3} and 3 on {3}, and lone bids 6 on {0}, 6 on
+// {1} and 4 on {2}. The optimum takes bidder 0's {2, 3} and both lone 6s: 21.
+const char* const kCatsAuction =
+    "%% a CATS file\n\ngoods 4\nbids 7\ndummy 2\n\n"
+    "100\t10\t0\t1\t4\t#\n101\t9\t2\t3\t4\t#\n102\t6\t0\t#\n103\t6\t1\t#\n"
+    "104\t8\t2\t3\t5\t#\n105\t3\t3\t5\t#\n106\t4\t2\t#\n";
+
+TEST(SolveCommand, CatsAuctionSolvesWithEverySolver) {
+  const fs::path dir = solve_scratch("cats");
+  fs::create_directories(dir);
+  const std::string file = (dir / "auction.txt").string();
+  std::ofstream(file) << kCatsAuction;
+  for (const char* solver : {"exact", "cbc"}) {
+    const Output o = run("solve " + file + " --solver " + solver);
+    ASSERT_EQ(o.status, 0) << o.text;
+    EXPECT_EQ(field(o.text, "auction"),
+              file + " (CATS, 4 goods, 2 dummy): 5 bidders, 4 goods in bids, 7 bids, 7 columns")
+        << o.text;
+    EXPECT_EQ(field(o.text, "objective"), "21") << solver << "\n" << o.text;
+    EXPECT_EQ(field(o.text, "status"), "optimal") << solver;
+    EXPECT_EQ(field(o.text, "chosen"), "3 bids") << solver;
+    for (const char* line : {"bid 101: bidder 0, goods [2, 3], price 9\n", "bid 102: bidder 1, goods [0], price 6\n",
+                             "bid 103: bidder 2, goods [1], price 6\n"})
+      EXPECT_NE(o.text.find(line), std::string::npos) << solver << ": " << line << o.text;
+  }
+  std::ofstream(file) << "goods 4\nbids 1\n0 5 9 #\n";
+  const Output bad = run("solve " + file);
+  EXPECT_EQ(bad.status, 2) << bad.text;
+  EXPECT_NE(bad.text.find("error: " + file + ":3:5: good 9 is out of range"), std::string::npos) << bad.text;
+  fs::remove_all(dir);
+}
+
 TEST(SolveCommand, MalformedInputExitsTwoNamingThePlace) {
   const fs::path dir = solve_scratch("bad");
   fs::create_directories(dir);

@@ -1,7 +1,7 @@
 // libFuzzer target for the round reader: the input is a round file's text (JSON, or YAML when
-// it does not open with '{' or '['). Any exception but mrta::InputError aborts, and so does an
-// accepted round that breaks what the reader promises (round_reader.hpp): distinct ids, bids of
-// listed agents on announced tasks, each task once in a bid, a finite utility or -infinity.
+// it does not open with '{' or '[', or a CATS auction when it opens with a CATS header word). Any exception but
+// mrta::InputError aborts, and so does an accepted round that breaks what the reader promises (round_reader.hpp):
+// distinct ids, bids of listed agents on announced tasks, each task once in a bid, a finite utility or -infinity.
 #include "fuzz_support.hpp"
 #include "mrta/io/round_reader.hpp"
 
@@ -34,6 +34,16 @@ void check_round(const mrta::io::RoundFile& r) {
   }
   check(!r.program_objective || std::isfinite(*r.program_objective), "a finite program objective");
   check(r.time >= 0, "a non-negative time");
+  if (!r.cats) return;
+  // A CATS auction: bids with distinct numbers >= 0 and at least one good, bidders 0..N-1.
+  std::unordered_set<std::int64_t> numbers;
+  for (const mrta::io::RoundBid& b : r.bids) {
+    check(b.number >= 0 && numbers.insert(b.number).second, "distinct bid numbers >= 0");
+    check(!b.tasks.empty(), "a bid on at least one good");
+    check(std::isfinite(b.utility), "a finite price");
+  }
+  for (std::size_t a = 0; a < r.agents.size(); ++a)
+    check(r.agents[a] == static_cast<mrta::AgentId>(a), "bidders numbered 0..N-1");
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include "mrta/io/round_reader.hpp"
 
 #include "mrta/core/error.hpp"
+#include "mrta/io/cats_reader.hpp"
 #include "mrta/io/did_you_mean.hpp"
 #include "mrta/io/json_document.hpp"
 #include "yaml_document.hpp"
@@ -184,6 +185,7 @@ bool looks_like_json(const std::string& text) {
 
 RoundFile parse_round(const std::string& text, const std::string& source, StopToken stop) {
   check_document_size(text, source, kRoundFile);
+  if (looks_like_cats(text)) return parse_cats(text, source, stop);
   if (looks_like_json(text)) return RoundReader(source, stop).read(JsonDocument::parse(text, source, stop).root());
   const JsonDocument doc = with_yaml_errors_located(
       source, [&] { return JsonDocument::from_yaml(parse_document(text, source, kRoundFile, stop), stop); });

@@ -17,6 +17,7 @@ struct RoundBid {
   AgentId agent = 0;
   std::vector<TaskId> tasks;  ///< distinct, each announced in the round
   double utility = 0.0;       ///< -infinity for `null` (a dump's non-finite utility): never a winner
+  std::int64_t number = -1;   ///< the bid's own number where the file gives one (CATS), else -1
 };
 
 /// What `mrtasim solve` needs of a round file: the announced tasks, the bidding agents, the
@@ -28,9 +29,15 @@ struct RoundFile {
   std::vector<RoundBid> bids;   ///< in file order (an index here is the file's bid index)
   /// The recorded value of the winner-determination program (`program.objective`), if any.
   std::optional<double> program_objective;
+  /// Read from a combinatorial auction in the CATS format (cats_reader.hpp): the tasks are its
+  /// goods, the agents its bidders.
+  bool cats = false;
+  std::int64_t goods = 0;        ///< CATS: goods in the header (the tasks are those some bid holds)
+  std::int64_t dummy_goods = 0;  ///< CATS: dummy goods in the header
 };
 
-/// Parses a round file's text; `source` names it in errors. Throws mrta::InputError at the
+/// Parses a round file's text, or a CATS file's (cats_reader.hpp) when it looks like one;
+/// `source` names it in errors. Throws mrta::InputError at the
 /// offending place ("FILE:LINE:COL: bids[3].tasks[1]: task 17 is not announced in 'tasks'").
 RoundFile parse_round(const std::string& text, const std::string& source, StopToken stop = {});
 
