@@ -22,14 +22,21 @@ bool conflicts_with_all(const ColumnPool& pool, int c, const std::vector<int>& c
 }
 
 /// Every pool column conflicting with column `c` (sharing a task or its agent), increasing.
-std::vector<int> neighbours(const ColumnPool& pool, const std::vector<std::vector<int>>& by_task, int c) {
-  std::vector<int> out = pool.by_agent[static_cast<std::size_t>(pool.agent[static_cast<std::size_t>(c)])];
-  for (int t : pool.tasks_of(c)) {
-    const std::vector<int>& list = by_task[static_cast<std::size_t>(t)];
-    out.insert(out.end(), list.begin(), list.end());
-  }
+/// `mark` (one entry a pool column, none equal to `stamp`) keeps each column once: with cut
+/// rows among the tasks a column's rows list the same columns many times over.
+std::vector<int> neighbours(const ColumnPool& pool, const std::vector<std::vector<int>>& by_task, int c,
+                            std::vector<int>& mark, int stamp) {
+  std::vector<int> out;
+  auto add = [&](const std::vector<int>& list) {
+    for (int m : list) {
+      if (mark[static_cast<std::size_t>(m)] == stamp) continue;
+      mark[static_cast<std::size_t>(m)] = stamp;
+      out.push_back(m);
+    }
+  };
+  add(pool.by_agent[static_cast<std::size_t>(pool.agent[static_cast<std::size_t>(c)])]);
+  for (int t : pool.tasks_of(c)) add(by_task[static_cast<std::size_t>(t)]);
   std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
 }
 
@@ -48,6 +55,8 @@ std::vector<std::vector<int>> violated_cliques(const ColumnPool& pool, const std
     for (int t : pool.tasks_of(static_cast<int>(c)))
       by_task[static_cast<std::size_t>(t)].push_back(static_cast<int>(c));
   }
+  std::vector<int> mark(pool.value.size(), 0);
+  int stamp = 0;
   std::set<std::vector<int>> grown, seen;
   std::vector<std::pair<double, std::vector<int>>> found;
   for (int seed : used) {
@@ -62,7 +71,7 @@ std::vector<std::vector<int>> violated_cliques(const ColumnPool& pool, const std
     std::vector<int> key = clique;
     std::sort(key.begin(), key.end());
     if (!grown.insert(std::move(key)).second) continue;  // another seed grew the same clique
-    std::vector<int> extra = neighbours(pool, by_task, seed);
+    std::vector<int> extra = neighbours(pool, by_task, seed, mark, ++stamp);
     std::stable_sort(extra.begin(), extra.end(), [&](int a, int b) {
       return reduced[static_cast<std::size_t>(a)] < reduced[static_cast<std::size_t>(b)];
     });

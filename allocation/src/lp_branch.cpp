@@ -18,7 +18,8 @@
 
 namespace mrta::allocation {
 
-namespace {
+// A named namespace, not an anonymous one: unity builds put several sources in one unit.
+namespace lp_branching {
 
 constexpr double kTolerance = 1e-9;  // a packing must beat the incumbent by this much
 constexpr double kIntegral = 1e-6;   // x within this of 0 or 1 counts as integral
@@ -30,9 +31,9 @@ struct Fix {
 };
 
 struct Node {
-  double bound = kInf;      // a bound on the packings of the node (its parent's)
-  std::int64_t order = 0;   // creation order, for ties
-  std::vector<Fix> fixes;   // from the root
+  double bound = kInf;     // a bound on the packings of the node (its parent's)
+  std::int64_t order = 0;  // creation order, for ties
+  std::vector<Fix> fixes;  // from the root
 };
 
 // Best bound first; ties: deeper first (closer to a packing), then the older.
@@ -235,26 +236,26 @@ class Branching {
   const ColumnPool& pool_;
   LpBranchDef def_;
   ClpSimplex lp_;
-  std::vector<int> applied_;     // columns whose bounds the last node set
-  std::vector<int> banned_at_;   // column -> the stamp of the last node that fixed it at 0
+  std::vector<int> applied_;    // columns whose bounds the last node set
+  std::vector<int> banned_at_;  // column -> the stamp of the last node that fixed it at 0
   int stamp_ = 0;
-  std::vector<double> prices_;   // the last node's row prices (0 on rows its fixings use)
+  std::vector<double> prices_;  // the last node's row prices (0 on rows its fixings use)
   std::vector<double> key_;
   std::vector<int> all_;
 };
 
-}  // namespace
+}  // namespace lp_branching
 
 LpBranchResult lp_branch_and_bound(const ColumnPool& pool, const std::vector<int>& incumbent, const LpBranchDef& def,
                                    std::int64_t budget, const std::function<bool()>& out_of_time) {
   try {
-    Branching search(pool, def);
+    lp_branching::Branching search(pool, def);
     return search.run(incumbent, budget, out_of_time);
   } catch (const CoinError&) {
     LpBranchResult out;
     out.packing = incumbent;
     for (int c : incumbent) out.value += pool.value[static_cast<std::size_t>(c)];
-    out.bound = kInf;
+    out.bound = std::numeric_limits<double>::infinity();
     out.solved = false;
     return out;
   }

@@ -28,11 +28,11 @@ struct LpBranchDef {
 struct LpBranchResult {
   std::vector<int> packing;  ///< the best packing (pool columns) met, or the incumbent given
   double value = 0.0;        ///< its value
-  double bound = 0.0;        ///< a proven bound on every packing (value when proved; infinity when stopped before the root)
-  bool proved = false;       ///< every node closed: `packing` is optimal
-  bool solved = true;        ///< false when Clp failed at the root (then nothing was searched)
-  std::int64_t work = 0;     ///< work units spent (nodes and pivots, as in LpBranchDef)
-  std::int64_t nodes = 0;    ///< LP nodes solved
+  double bound = 0.0;   ///< a proven bound on every packing (value when proved; infinity when stopped before the root)
+  bool proved = false;  ///< every node closed: `packing` is optimal
+  bool solved = true;   ///< false when Clp failed at the root (then nothing was searched)
+  std::int64_t work = 0;   ///< work units spent (nodes and pivots, as in LpBranchDef)
+  std::int64_t nodes = 0;  ///< LP nodes solved
 };
 
 /// Branch and bound over every column of `pool` from the packing `incumbent`, spending at

@@ -1,8 +1,8 @@
 // The LP-based branch and bound (lp_branch.hpp) and the exact solver's use of it on rounds of
 // many agents with few columns each: optima against enumeration and CBC, odd cycles the LP
 // splits, an agent of several columns winning once, budgets and stops leaving valid bounds.
-#include "exact_solver.hpp"
 #include "lp_branch.hpp"
+#include "exact_solver.hpp"
 #include "mrta/allocation/winner_solver.hpp"
 #include "mrta/core/rng.hpp"
 #include "set_packing.hpp"

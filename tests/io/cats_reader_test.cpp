@@ -1,8 +1,8 @@
 // Reading combinatorial auctions in the CATS text format (docs/outputs.md, "Combinatorial
 // auctions as input"): bidders from dummy goods, dummy goods kept only where they say more
 // than a bidder's row, every kind of malformed file with its place, and the format's detection.
-#include "mrta/core/error.hpp"
 #include "mrta/io/cats_reader.hpp"
+#include "mrta/core/error.hpp"
 #include "mrta/io/round_reader.hpp"
 
 #include <gmock/gmock.h>

@@ -18,7 +18,8 @@
 
 namespace mrta::io {
 
-namespace {
+// A named namespace, not an anonymous one: unity builds put several sources in one unit.
+namespace cats_text {
 
 constexpr std::int64_t kMaxGoods = std::numeric_limits<std::int32_t>::max();  // goods and dummy goods together
 
@@ -138,8 +139,8 @@ class CatsReader {
       out.bids.push_back(std::move(bid));
     }
     if (static_cast<std::int64_t>(out.bids.size()) < bids_)
-      fail(words_.end(), "the header announces " + std::to_string(bids_) + " bids, the file has " +
-                             std::to_string(out.bids.size()));
+      fail(words_.end(),
+           "the header announces " + std::to_string(bids_) + " bids, the file has " + std::to_string(out.bids.size()));
     assign_bidders(out);
     return out;
   }
@@ -165,7 +166,10 @@ class CatsReader {
     bool seen_goods = false, seen_bids = false, seen_dummy = false;
     while (w && !w->text.empty() && std::isalpha(static_cast<unsigned char>(w->text[0]))) {
       const std::string name = lower(w->text);
-      bool* seen = name == "goods" ? &seen_goods : name == "bids" ? &seen_bids : name == "dummy" ? &seen_dummy : nullptr;
+      bool* seen = name == "goods"   ? &seen_goods
+                   : name == "bids"  ? &seen_bids
+                   : name == "dummy" ? &seen_dummy
+                                     : nullptr;
       if (name == "maximums")
         fail(*w, "a multi-unit auction ('maximums') is not supported: each good is sold at most once here");
       if (!seen)
@@ -177,7 +181,8 @@ class CatsReader {
       const std::optional<std::int64_t> n = value ? integer(value->text) : std::nullopt;
       if (!n || *n < 0 || *n > kMaxGoods)
         fail(value ? *value : words_.end(), "'" + name + "' takes a whole number from 0 to " +
-                                                std::to_string(kMaxGoods) + (value ? ", got '" + std::string(value->text) + "'" : ""));
+                                                std::to_string(kMaxGoods) +
+                                                (value ? ", got '" + std::string(value->text) + "'" : ""));
       (name == "goods" ? goods_ : name == "bids" ? bids_ : dummy_) = *n;
       w = words_.next();
     }
@@ -239,18 +244,18 @@ class CatsReader {
   std::int64_t goods_ = 0, bids_ = 0, dummy_ = 0;
 };
 
-}  // namespace
+}  // namespace cats_text
 
 bool looks_like_cats(std::string_view text) {
-  Words words(text);
-  const std::optional<Word> first = words.next();
-  if (!first || !is_header_word(first->text)) return false;
+  cats_text::Words words(text);
+  const std::optional<cats_text::Word> first = words.next();
+  if (!first || !cats_text::is_header_word(first->text)) return false;
   const std::size_t after = static_cast<std::size_t>(first->text.data() - text.data()) + first->text.size();
-  return after < text.size() && blank(text[after]);
+  return after < text.size() && cats_text::blank(text[after]);
 }
 
 RoundFile parse_cats(const std::string& text, const std::string& source, StopToken stop) {
-  return CatsReader(text, source, stop).read();
+  return cats_text::CatsReader(text, source, stop).read();
 }
 
 }  // namespace mrta::io
