@@ -211,8 +211,8 @@ class Branching {
 
   // The fractional column of largest min(x, 1 - x) times its value (ties: the lowest index);
   // -1 when x is integral. Weighing by value puts first the fixings that move the bound
-  // most: on 12 generated auction instances it proved 11 in 3.4 s where the column nearest
-  // 0.5 proved 10 in 4.7 s and the largest fractional x none (docs/performance.md).
+  // most: on 12 generated auctions at the default budget it proved 11 in 3.4 s, the column
+  // nearest 0.5 proved 9 in 6.0 s, the largest fractional x none of 5 (docs/performance.md).
   int fractional(const double* x) const {
     int best = -1;
     double score = kInf;
