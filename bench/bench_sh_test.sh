@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # tools/bench.sh --quick on a built tree: every Google Benchmark target leaves a CSV with its
-# runs (none failed), the 4-agent rounds are solved by both solvers and proved optimal, and
+# runs (none failed), the 4-agent rounds are solved by both solvers and proved optimal, the
+# CATS auctions by both, agreeing where both prove the optimum, and
 # machine.txt says what ran; with --rounds the dumped rounds stay, and solving them again gives
 # the same rounds, every one optimal.
 # Usage: bench_sh_test.sh SOURCE_DIR BUILD_DIR WORK_DIR
@@ -35,5 +36,17 @@ exact_rounds=$(grep "^4x50,exact," "$work/rounds_summary.csv" | cut -d, -f3)
 again=$("$build/bench/bench_rounds" --solvers exact --out "$work/again.csv" "$work.rounds/4x50" | grep "^4x50,exact,")
 [ "$(echo "$again" | cut -d, -f3)" = "$exact_rounds" ] && [ "$(echo "$again" | cut -d, -f7)" = "$exact_rounds" ] ||
   { echo "kept rounds solved again: $again" >&2; exit 1; }
+# The CATS auctions (tools/cats_legacy.py): 8 in a quick run, each solved by both solvers;
+# where both prove the optimum they agree on it.
+for solver in exact cbc; do
+  line=$(grep "^auctions,$solver," "$work/rounds_summary.csv") || { echo "no auctions $solver summary" >&2; exit 1; }
+  [ "$(echo "$line" | cut -d, -f3)" = 8 ] || { echo "auctions $solver: $line" >&2; exit 1; }
+done
+disagree=$(awk -F, 'NR > 1 && $14 == "optimal" { v[$2] = v[$2] " " $11; n[$2]++ }
+  END { for (r in n) if (n[r] == 2) { split(v[r], a, " "); d = a[1] - a[2]; if (d < 0) d = -d;
+        if (d > 1e-6 * (a[2] < 0 ? -a[2] : a[2]) + 1e-9) print r } }' "$work/rounds_auctions.csv")
+[ -z "$disagree" ] || { echo "exact and CBC prove different optima on: $disagree" >&2; exit 1; }
+proved=$(awk -F, 'NR > 1 && $14 == "optimal"' "$work/rounds_auctions.csv" | wc -l)
+[ "$proved" -ge 8 ] || { echo "only $proved auction solves proved optimal" >&2; exit 1; }
 grep -q '^commit: ' "$work/machine.txt" || { echo "machine.txt has no commit" >&2; exit 1; }
 echo "ok"
