@@ -119,7 +119,9 @@ TEST(LpBranch, ABudgetOrAStopLeavesAValidBound) {
       EXPECT_NEAR(value_in(pool, r.packing), r.value, 1e-9) << what;
       EXPECT_LE(r.value, full.value + 1e-9) << what;
       EXPECT_GE(r.bound, full.value - 1e-6) << what;
-      if (r.proved) EXPECT_NEAR(r.value, full.value, 1e-9) << what;
+      if (r.proved) {
+        EXPECT_NEAR(r.value, full.value, 1e-9) << what;
+      }
       // A node is stopped only before it is solved: the budget is overrun by one node at most.
       EXPECT_LE(r.nodes, budget == 0 ? 0 : budget) << what;
     }
