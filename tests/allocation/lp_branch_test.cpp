@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -161,6 +162,28 @@ TEST(LpBranch, TheExactSolverProvesAuctionRoundsAsCbcDoes) {
     branched += exact.nodes > 1000;  // past the plain search: the root and the branching ran
   }
   EXPECT_GT(branched, 0);
+}
+
+// Under a wall-clock cap, from a microsecond up, and under a stop request the branch and bound
+// of an auction round still hands back a packing worth its objective and a bound covering
+// the optimum.
+TEST(LpBranch, AWallClockCapOrAStopLeavesAnHonestAnswer) {
+  Rng rng(77);
+  const WdpProblem p = auction_round(rng, 150, 80);
+  const SolveResult full = ExactSolver(SolverDef{.budget = kLots, .stop = {}}).solve(p);
+  ASSERT_EQ(full.status, SolveStatus::Optimal);
+  for (double ms : {0.001, 0.1, 1.0, 5.0}) {
+    const SolveResult r = ExactSolver(SolverDef{.budget = kLots, .time_limit_ms = ms, .stop = {}}).solve(p);
+    EXPECT_TRUE(is_packing(p, r.chosen)) << ms;
+    EXPECT_NEAR(packing_value(p, r.chosen), r.objective, 1e-9) << ms;
+    EXPECT_LE(r.objective, full.objective + 1e-9) << ms;
+    EXPECT_GE(r.bound, full.objective - 1e-6) << ms;
+  }
+  const ColumnPool pool = fixtures::pool_of_all(p);
+  const std::atomic<bool> stop{true};
+  const StopToken token(&stop);
+  EXPECT_THROW(lp_branch_and_bound(pool, {}, LpBranchDef{}, kLots, [&] { return token.throw_if_requested(), false; }),
+               Interrupted);
 }
 
 }  // namespace
