@@ -167,7 +167,8 @@ void add_maps(CLI::App& app, Commands& commands) {
 
 void add_solve(CLI::App& app, Commands& commands) {
   CLI::App* c = nullptr;
-  auto& a = declare<SolveArgs>(app, commands, "solve", "Solve a dumped round's winner determination again", c,
+  auto& a = declare<SolveArgs>(app, commands, "solve",
+                               "Solve a round's winner determination: a dumped round or a CATS auction", c,
                                [](const SolveArgs& args) { return solve_command(args, std::cout); });
   c->add_option("round", a.round, "Round file (run --dump-rounds) or CATS auction; docs/outputs.md")->required();
   c->add_option("--solver", a.solver, "A winner solver (see methods; default: the fallback one)");
