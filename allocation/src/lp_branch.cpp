@@ -107,12 +107,29 @@ class Branching {
         return out;
       }
       apply(current->fixes);
+      // The dual simplex stops once its objective (a bound on the node, every iterate being
+      // dual feasible) cannot beat the packing; the node is then pruned when its Lagrangian
+      // bound at those duals confirms it, else solved to the end.
+      lp_.setDualObjectiveLimit(-(out.value + kTolerance));
       lp_.dual();
       ++out.nodes;
       out.work += 1 + def_.pivot_units * lp_.numberIterations();
       if (lp_.isProvenPrimalInfeasible()) {
         current.reset();
         continue;
+      }
+      if (lp_.isDualObjectiveLimitReached()) {
+        if (node_bound(current->fixes) <= out.value + kTolerance) {
+          current.reset();
+          continue;
+        }
+        lp_.setDualObjectiveLimit(COIN_DBL_MAX);
+        lp_.dual();
+        out.work += def_.pivot_units * lp_.numberIterations();
+        if (lp_.isProvenPrimalInfeasible()) {
+          current.reset();
+          continue;
+        }
       }
       if (!lp_.isProvenOptimal()) {
         lost = std::max(lost, current->bound);

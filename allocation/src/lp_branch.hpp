@@ -8,8 +8,9 @@
 // fractional column of largest min(x, 1 - x) x value; each node's x = 1
 // child searched at once (a plunge) and its x = 0 child queued. A node's bound is the
 // Lagrangian bound of what its fixings leave, at the LP's row duals (valid for any prices
-// >= 0, so Clp's tolerances cannot make it wrong); a node whose LP solution is integral
-// closes with that packing.
+// >= 0, so Clp's tolerances cannot make it wrong); a node's dual simplex stops once it cannot
+// beat the incumbent, the Lagrangian bound confirming the prune; a node whose LP solution is
+// integral closes with that packing.
 #include "lagrangian.hpp"
 
 #include <cstdint>
