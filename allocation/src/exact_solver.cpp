@@ -399,7 +399,7 @@ SolveResult ExactSolver::solve(const WdpProblem& problem) {
     // with the LP's cuts as rows: the same columns and packings, tighter bounds.
     LpDef root_lp = kRootLp;
     if (!root_cuts_) root_lp.cut_passes = 0;
-    lp = solve_lp_relaxation(pool, root_lp);
+    lp = solve_lp_relaxation(pool, root_lp, def_.stop);
     const ColumnPool& rows = lp->solved ? lp->pool : pool;
     priced.emplace(rows, deadline);
     priced->continue_from(search);
@@ -411,8 +411,8 @@ SolveResult ExactSolver::solve(const WdpProblem& problem) {
     if (lp->solved && past_plain > 0 && pool.agents > kClusters.agents &&
         pool.value.size() <=
             static_cast<std::size_t>(kLpBranchColumnsPerAgent) * static_cast<std::size_t>(pool.agents)) {
-      branched =
-          lp_branch_and_bound(rows, priced->best_choice(), kLpBranch, past_plain, [&] { return deadline.passed(); });
+      branched = lp_branch_and_bound(
+          rows, priced->best_choice(), kLpBranch, past_plain, [&] { return deadline.passed(); }, def_.stop);
       if (!branched->solved) branched.reset();
     }
     if (branched) {

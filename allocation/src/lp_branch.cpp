@@ -5,6 +5,7 @@
 // the basis the last node left (a fixing makes the old basis primal infeasible, not dual).
 #include "lp_branch.hpp"
 
+#include "clp_stop.hpp"
 #include "lp_relaxation.hpp"
 
 #include <ClpSimplex.hpp>
@@ -47,9 +48,10 @@ struct Lower {
 
 class Branching {
  public:
-  Branching(const ColumnPool& pool, const LpBranchDef& def)
-      : pool_(pool), def_(def), banned_at_(pool.value.size(), -1), key_(pool.value.size()) {
+  Branching(const ColumnPool& pool, const LpBranchDef& def, StopToken stop)
+      : pool_(pool), stop_(stop), def_(def), banned_at_(pool.value.size(), -1), key_(pool.value.size()) {
     lp_.setLogLevel(0);
+    stop_on_request(lp_, stop);
     lp_.scaling(0);  // every coefficient is 1 (as at the root, lp_relaxation.cpp)
     lp_.setMaximumIterations(def.iterations);
     // An agent of one column needs no row: the column's own bound x <= 1 is its row (a
@@ -112,6 +114,7 @@ class Branching {
       // bound at those duals confirms it, else solved to the end.
       lp_.setDualObjectiveLimit(-(out.value + kTolerance));
       lp_.dual();
+      stop_.throw_if_requested();
       ++out.nodes;
       out.work += 1 + def_.pivot_units * lp_.numberIterations();
       if (lp_.isProvenPrimalInfeasible()) {
@@ -125,6 +128,7 @@ class Branching {
         }
         lp_.setDualObjectiveLimit(COIN_DBL_MAX);
         lp_.dual();
+        stop_.throw_if_requested();
         out.work += def_.pivot_units * lp_.numberIterations();
         if (lp_.isProvenPrimalInfeasible()) {
           current.reset();
@@ -251,6 +255,7 @@ class Branching {
   }
 
   const ColumnPool& pool_;
+  StopToken stop_;
   LpBranchDef def_;
   ClpSimplex lp_;
   std::vector<int> applied_;    // columns whose bounds the last node set
@@ -264,9 +269,9 @@ class Branching {
 }  // namespace lp_branching
 
 LpBranchResult lp_branch_and_bound(const ColumnPool& pool, const std::vector<int>& incumbent, const LpBranchDef& def,
-                                   std::int64_t budget, const std::function<bool()>& out_of_time) {
+                                   std::int64_t budget, const std::function<bool()>& out_of_time, StopToken stop) {
   try {
-    lp_branching::Branching search(pool, def);
+    lp_branching::Branching search(pool, def, stop);
     return search.run(incumbent, budget, out_of_time);
   } catch (const CoinError&) {
     LpBranchResult out;

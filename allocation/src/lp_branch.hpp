@@ -12,6 +12,7 @@
 // beat the incumbent, the Lagrangian bound confirming the prune; a node whose LP solution is
 // integral closes with that packing.
 #include "lagrangian.hpp"
+#include "mrta/core/stop_token.hpp"
 
 #include <cstdint>
 #include <functional>
@@ -38,8 +39,9 @@ struct LpBranchResult {
 
 /// Branch and bound over every column of `pool` from the packing `incumbent`, spending at
 /// most `budget` work units and checking `out_of_time()` before each node (an exception from
-/// it, a stop request, propagates). Deterministic.
+/// it propagates); a request on `stop` also ends a simplex solve within an iteration and
+/// throws Interrupted. Deterministic.
 LpBranchResult lp_branch_and_bound(const ColumnPool& pool, const std::vector<int>& incumbent, const LpBranchDef& def,
-                                   std::int64_t budget, const std::function<bool()>& out_of_time);
+                                   std::int64_t budget, const std::function<bool()>& out_of_time, StopToken stop = {});
 
 }  // namespace mrta::allocation

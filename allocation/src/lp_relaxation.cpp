@@ -12,6 +12,8 @@
 // optimum uses a few hundred, and a simplex pivot costs time in the columns it holds.
 #include "lp_relaxation.hpp"
 
+#include "clp_stop.hpp"
+
 #include <ClpSimplex.hpp>
 #include <CoinError.hpp>
 
@@ -33,8 +35,10 @@ constexpr int kPricingRounds = 200;    // at most, per solve
 /// The model over a growing subset of the pool's columns.
 class Master {
  public:
-  Master(const ColumnPool& pool, int iterations) : pool_(&pool), in_(pool.value.size(), -1) {
+  Master(const ColumnPool& pool, int iterations, StopToken stop)
+      : pool_(&pool), in_(pool.value.size(), -1), stop_(stop) {
     lp_.setLogLevel(0);
+    stop_on_request(lp_, stop);
     // Every coefficient is 1: scaling buys nothing, and without it the same pivots run about
     // a quarter faster (measured on the 50 x 500 rounds, docs/performance.md).
     lp_.scaling(0);
@@ -64,11 +68,13 @@ class Master {
   /// until none is attractive; false when Clp gives no optimal basis.
   bool solve() {
     lp_.dual();
+    stop_.throw_if_requested();
     pivots_ += lp_.numberIterations();
     for (int round = 0; round < kPricingRounds; ++round) {
       if (!lp_.isProvenOptimal()) return false;
       if (!add(attractive())) return true;
       lp_.primal();
+      stop_.throw_if_requested();
       pivots_ += lp_.numberIterations();
     }
     return lp_.isProvenOptimal();
@@ -182,6 +188,7 @@ class Master {
   std::vector<int> in_;       // pool column -> model column, -1 outside
   std::vector<int> columns_;  // model column -> pool column
   long pivots_ = 0;
+  StopToken stop_;
 };
 
 /// The Lagrangian bound of `pool` at the master's prices, which it stores in `prices`.
@@ -194,7 +201,7 @@ double bound_of(const Master& master, const ColumnPool& pool, std::vector<double
 /// Fixes columns at 1 until the model's LP is integral; returns the columns at 1 (a packing).
 /// Every column above 0.5 is fixed at once (two such columns never conflict: their shared
 /// row would exceed 1), else the fractional one of largest x.
-std::vector<int> dive(ClpSimplex lp, const std::vector<int>& pool_of, const ColumnPool& pool) {
+std::vector<int> dive(ClpSimplex lp, const std::vector<int>& pool_of, const ColumnPool& pool, StopToken stop) {
   const int columns = lp.numberColumns();
   for (int step = 0; step <= pool.agents; ++step) {
     const double* x = lp.primalColumnSolution();
@@ -212,6 +219,7 @@ std::vector<int> dive(ClpSimplex lp, const std::vector<int>& pool_of, const Colu
     if (pick < 0 && !fixed) break;
     if (!fixed) lp.setColumnLower(pick, 1.0);
     lp.dual();
+    stop.throw_if_requested();
     if (!lp.isProvenOptimal()) break;
   }
   // Whatever the last solve left, keep only what packs: the columns at (nearly) 1.
@@ -240,11 +248,11 @@ std::vector<int> round_lp(const ColumnPool& pool, const std::vector<double>& x, 
   return pack_greedily(pool, std::move(all), key);
 }
 
-LpSolution solve_lp_relaxation(const ColumnPool& pool, const LpDef& def) {
+LpSolution solve_lp_relaxation(const ColumnPool& pool, const LpDef& def, StopToken stop) {
   LpSolution out;
   if (pool.value.empty()) return out;
   try {
-    Master master(pool, def.iterations);
+    Master master(pool, def.iterations, stop);
     if (!master.solve()) return out;
     out.pool = pool;
     out.bound = bound_of(master, out.pool, out.prices);
@@ -276,7 +284,7 @@ LpSolution solve_lp_relaxation(const ColumnPool& pool, const LpDef& def) {
       cuts.resize(static_cast<std::size_t>(out.cuts));
       out.pool = with_rows(pool, cuts);
     } else if (def.dive) {
-      out.dive = dive(master.lp(), master.columns(), out.pool);
+      out.dive = dive(master.lp(), master.columns(), out.pool, stop);
     }
     out.solved = true;
   } catch (const CoinError&) {

@@ -5,6 +5,7 @@
 // bound, which subgradient descent only approaches; its solution guides a dive for packings.
 #include "clique_cuts.hpp"
 #include "lagrangian.hpp"
+#include "mrta/core/stop_token.hpp"
 
 #include <vector>
 
@@ -37,7 +38,8 @@ struct LpSolution {
 /// reruns agree). The dive repeatedly fixes at 1 every column at 1 and the fractional column of largest x (ties: the
 /// lowest index) and re-solves, until the LP's solution is integral: at most one fix an agent, as a column with x > 0
 /// never conflicts with one at 1.
-LpSolution solve_lp_relaxation(const ColumnPool& pool, const LpDef& def);
+/// A stop request ends the simplex within an iteration and throws Interrupted.
+LpSolution solve_lp_relaxation(const ColumnPool& pool, const LpDef& def, StopToken stop = {});
 
 /// An LP solution rounded to a packing: every column by decreasing x (per pool column), then by
 /// reduced value at `prices` (per pool row), each taken when it fits.

@@ -2,7 +2,9 @@
 // many agents with few columns each: optima against enumeration and CBC, odd cycles the LP
 // splits, an agent of several columns winning once, budgets and stops leaving valid bounds.
 #include "lp_branch.hpp"
+#include "clp_stop.hpp"
 #include "exact_solver.hpp"
+#include "lp_relaxation.hpp"
 #include "mrta/allocation/winner_solver.hpp"
 #include "mrta/core/rng.hpp"
 #include "set_packing.hpp"
@@ -184,6 +186,41 @@ TEST(LpBranch, AWallClockCapOrAStopLeavesAnHonestAnswer) {
   const StopToken token(&stop);
   EXPECT_THROW(lp_branch_and_bound(pool, {}, LpBranchDef{}, kLots, [&] { return token.throw_if_requested(), false; }),
                Interrupted);
+}
+
+// A stop request ends the root LP's and the branch and bound's simplex solves: Clp stops at
+// the end of an iteration (status 5, "stopped by event") instead of pivoting to the optimum,
+// and the solvers throw Interrupted.
+TEST(LpBranch, AStopRequestEndsTheSimplexWithinAnIteration) {
+  Rng rng(31);
+  const WdpProblem p = auction_round(rng, 400, 120);
+  const ColumnPool pool = fixtures::pool_of_all(p);
+  ClpSimplex lp;
+  lp.setLogLevel(0);
+  std::vector<CoinBigIndex> start{0};
+  std::vector<int> rows;
+  for (std::size_t c = 0; c < pool.value.size(); ++c) {
+    for (int t : pool.tasks_of(static_cast<int>(c))) rows.push_back(t);
+    start.push_back(static_cast<CoinBigIndex>(rows.size()));
+  }
+  const std::vector<double> ones(rows.size(), 1.0), lower(pool.value.size(), 0.0), upper(pool.value.size(), 1.0);
+  std::vector<double> cost(pool.value.size());
+  for (std::size_t c = 0; c < cost.size(); ++c) cost[c] = -pool.value[c];
+  const std::vector<double> row_lower(static_cast<std::size_t>(pool.tasks), -COIN_DBL_MAX),
+      row_upper(static_cast<std::size_t>(pool.tasks), 1.0);
+  lp.loadProblem(static_cast<int>(cost.size()), pool.tasks, start.data(), rows.data(), ones.data(), lower.data(),
+                 upper.data(), cost.data(), row_lower.data(), row_upper.data());
+  ClpSimplex free_run(lp);
+  free_run.dual();
+  ASSERT_TRUE(free_run.isProvenOptimal());
+  ASSERT_GT(free_run.numberIterations(), 10);
+  const std::atomic<bool> stop{true};
+  stop_on_request(lp, StopToken(&stop));
+  lp.dual();
+  EXPECT_EQ(lp.status(), 5);
+  EXPECT_LE(lp.numberIterations(), 1);
+  EXPECT_THROW(solve_lp_relaxation(pool, LpDef{}, StopToken(&stop)), Interrupted);
+  EXPECT_THROW(lp_branch_and_bound(pool, {}, LpBranchDef{}, kLots, fixtures::never, StopToken(&stop)), Interrupted);
 }
 
 }  // namespace
