@@ -2,6 +2,8 @@
 // positive bid, one <= 1 row per task and one per agent, maximising the bids' utility.
 #include "cbc_solver.hpp"
 
+#include "clp_stop.hpp"
+
 #include "set_packing.hpp"
 
 #include <CbcEventHandler.hpp>
@@ -97,7 +99,12 @@ SolveResult CbcSolver::solve(const WdpProblem& problem) {
     model.setBestSolution(start.data(), static_cast<int>(start.size()), COIN_DBL_MAX, true);
     const StopHandler stop_handler(&model, def_.stop);
     model.passInEventHandler(&stop_handler);
+    // CBC's own handler sees nodes only; its LPs (the root's of a large round takes seconds)
+    // stop within an iteration by Clp's.
+    if (auto* clp = dynamic_cast<OsiClpSolverInterface*>(model.solver()))
+      stop_on_request(*clp->getModelPtr(), def_.stop);
     model.initialSolve();
+    def_.stop.throw_if_requested();
     model.branchAndBound();
     def_.stop.throw_if_requested();
     result.status = status_of(model);

@@ -188,9 +188,9 @@ TEST(LpBranch, AWallClockCapOrAStopLeavesAnHonestAnswer) {
                Interrupted);
 }
 
-// A stop request ends the root LP's and the branch and bound's simplex solves: Clp stops at
-// the end of an iteration (status 5, "stopped by event") instead of pivoting to the optimum,
-// and the solvers throw Interrupted.
+// A stop request ends the root LP's, the branch and bound's and CBC's simplex solves: Clp
+// stops at the end of an iteration (status 5, "stopped by event") instead of pivoting to the
+// optimum, and the solvers throw Interrupted.
 TEST(LpBranch, AStopRequestEndsTheSimplexWithinAnIteration) {
   Rng rng(31);
   const WdpProblem p = auction_round(rng, 400, 120);
@@ -221,6 +221,8 @@ TEST(LpBranch, AStopRequestEndsTheSimplexWithinAnIteration) {
   EXPECT_LE(lp.numberIterations(), 1);
   EXPECT_THROW(solve_lp_relaxation(pool, LpDef{}, StopToken(&stop)), Interrupted);
   EXPECT_THROW(lp_branch_and_bound(pool, {}, LpBranchDef{}, kLots, fixtures::never, StopToken(&stop)), Interrupted);
+  EXPECT_THROW(make_solver("cbc", SolverDef{.stop = StopToken(&stop)})->solve(p), Interrupted);
+  EXPECT_THROW(ExactSolver(SolverDef{.stop = StopToken(&stop)}).solve(p), Interrupted);
 }
 
 }  // namespace
