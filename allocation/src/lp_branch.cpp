@@ -14,7 +14,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 #include <optional>
 
 namespace mrta::allocation {
@@ -77,8 +76,6 @@ class Branching {
     const std::vector<double> row_upper(static_cast<std::size_t>(rows), 1.0);
     lp_.loadProblem(static_cast<int>(n), rows, start.data(), index.data(), ones.data(), lower.data(), upper.data(),
                     objective.data(), row_lower.data(), row_upper.data());
-    all_.resize(n);
-    std::iota(all_.begin(), all_.end(), 0);
   }
 
   LpBranchResult run(const std::vector<int>& incumbent, std::int64_t budget, const std::function<bool()>& out_of_time) {
@@ -263,7 +260,6 @@ class Branching {
   int stamp_ = 0;
   std::vector<double> prices_;  // the last node's row prices (0 on rows its fixings use)
   std::vector<double> key_;
-  std::vector<int> all_;
 };
 
 }  // namespace lp_branching
