@@ -25,6 +25,12 @@ constexpr double kTolerance = 1e-9;  // a packing must beat the incumbent by thi
 constexpr double kIntegral = 1e-6;   // x within this of 0 or 1 counts as integral
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+double value_in(const ColumnPool& pool, const std::vector<int>& packing) {
+  double v = 0.0;
+  for (int c : packing) v += pool.value[static_cast<std::size_t>(c)];
+  return v;
+}
+
 struct Fix {
   int column = 0;
   bool one = false;
@@ -149,7 +155,7 @@ class Branching {
         current.reset();
         continue;
       }
-      if (bound <= out.value + kTolerance) {
+      if (bound <= out.value + kTolerance) {  // the rounded packing raised the incumbent to it
         current.reset();
         continue;
       }
@@ -167,11 +173,7 @@ class Branching {
   }
 
  private:
-  double value_of(const std::vector<int>& packing) const {
-    double v = 0.0;
-    for (int c : packing) v += pool_.value[static_cast<std::size_t>(c)];
-    return v;
-  }
+  double value_of(const std::vector<int>& packing) const { return value_in(pool_, packing); }
 
   void offer(LpBranchResult& out, const std::vector<int>& packing) const {
     const double v = value_of(packing);
@@ -272,7 +274,7 @@ LpBranchResult lp_branch_and_bound(const ColumnPool& pool, const std::vector<int
   } catch (const CoinError&) {
     LpBranchResult out;
     out.packing = incumbent;
-    for (int c : incumbent) out.value += pool.value[static_cast<std::size_t>(c)];
+    out.value = lp_branching::value_in(pool, incumbent);
     out.bound = std::numeric_limits<double>::infinity();
     out.solved = false;
     return out;
