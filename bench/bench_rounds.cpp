@@ -3,8 +3,9 @@
 // that solvers are compared on the same instances. Writes one CSV row per (round, solver) and prints a summary per
 // (folder, solver): median, p95 and max time, optimal rounds, worst gap.
 //
-//   bench_rounds [--solvers exact,cbc] [--budget N] [--time-limit MS] [--repeat R] [--out FILE] DIR...
+//   bench_rounds [--solvers exact,cbc] [--budget N] [--time-limit MS] [--gap G] [--repeat R] [--out FILE] DIR...
 //
+// `--gap` lets each solve stop once proved within that relative gap (`auction.solve_gap`).
 // `--time-limit` adds the solvers' wall-clock cap (`auction.solve_time_ms`), which makes
 // results depend on the machine: for measuring what a round reaches within a time, not for
 // reference results.
@@ -41,6 +42,7 @@ struct Options {
   std::vector<std::string> solvers{"exact", "cbc"};
   std::int64_t budget = mrta::kDefaultSolveBudget;
   double time_limit_ms = 0.0;  // none
+  double gap = 0.0;            // prove the optimum
   int repeat = 1;
   std::string out;
   std::vector<std::string> dirs;
@@ -67,6 +69,8 @@ Options parse(int argc, char** argv) {
       o.budget = std::stoll(next());
     else if (a == "--time-limit")
       o.time_limit_ms = std::stod(next());
+    else if (a == "--gap")
+      o.gap = std::stod(next());
     else if (a == "--repeat")
       o.repeat = std::max(1, std::stoi(next()));
     else if (a == "--out")
@@ -130,13 +134,12 @@ double thread_cpu_ms() {
   return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
 }
 
-Row timed_solve(const std::string& solver, std::int64_t budget, double time_limit_ms, int repeat,
+Row timed_solve(const std::string& solver, const mrta::allocation::SolverDef& def, int repeat,
                 const mrta::allocation::WdpProblem& problem) {
   Row best;
   best.cpu_ms = 1e300;
   for (int r = 0; r < repeat; ++r) {
-    auto s = mrta::allocation::make_solver(
-        solver, mrta::allocation::SolverDef{.budget = budget, .time_limit_ms = time_limit_ms, .stop = {}});
+    auto s = mrta::allocation::make_solver(solver, def);
     const double c0 = thread_cpu_ms();
     const auto t0 = std::chrono::steady_clock::now();
     SolveResult result = s->solve(problem);
@@ -166,7 +169,9 @@ int main(int argc, char** argv) {
         const mrta::io::RoundFile round = mrta::io::read_round(path.string());
         const mrta::app::RoundProgram program = mrta::app::round_program(round);
         for (std::size_t s = 0; s < o.solvers.size(); ++s) {
-          const Row row = timed_solve(o.solvers[s], o.budget, o.time_limit_ms, o.repeat, program.problem);
+          const Row row = timed_solve(o.solvers[s],
+                                      {.budget = o.budget, .time_limit_ms = o.time_limit_ms, .gap = o.gap, .stop = {}},
+                                      o.repeat, program.problem);
           const double gap = mrta::allocation::relative_gap(row.result);
           times[s].push_back(row.cpu_ms);
           optimal[s] += row.result.status == mrta::SolveStatus::Optimal ? 1 : 0;

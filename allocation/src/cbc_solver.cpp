@@ -18,15 +18,22 @@ namespace mrta::allocation {
 
 namespace {
 
-// Ends CBC's search at the next node once a stop is requested (the solve then throws).
+// Ends CBC's search at the next node once a stop is requested (the solve then throws), and
+// keeps CBC's best possible objective as of its last event: when CBC stops on the gap
+// tolerance it reports the incumbent as its bound, and this is a bound valid at the stop.
 class StopHandler : public CbcEventHandler {
  public:
   StopHandler(CbcModel* model, StopToken stop) : CbcEventHandler(model), stop_(stop) {}
-  CbcAction event(CbcEvent) override { return stop_.requested() ? stop : noAction; }
+  CbcAction event(CbcEvent) override {
+    best_possible_ = model_->getBestPossibleObjValue();
+    return stop_.requested() ? stop : noAction;
+  }
   CbcEventHandler* clone() const override { return new StopHandler(*this); }
+  double best_possible() const { return best_possible_; }
 
  private:
   StopToken stop_;
+  double best_possible_ = -COIN_DBL_MAX;
 };
 
 /// Rows 0..tasks-1 are the tasks, rows tasks..tasks+agents-1 the agents. CBC minimises, so
@@ -71,9 +78,11 @@ std::vector<double> greedy_start(const WdpProblem& problem, const std::vector<in
   return x;
 }
 
+constexpr int kStoppedOnGap = 2;  // CbcModel::secondaryStatus()
+
 SolveStatus status_of(const CbcModel& model) {
   if (model.bestSolution() == nullptr) return SolveStatus::Failed;
-  if (model.isProvenOptimal()) return SolveStatus::Optimal;
+  if (model.isProvenOptimal() && model.secondaryStatus() != kStoppedOnGap) return SolveStatus::Optimal;
   return SolveStatus::Feasible;
 }
 
@@ -95,10 +104,12 @@ SolveResult CbcSolver::solve(const WdpProblem& problem) {
     configure(*model.solver());
     model.setMaximumNodes(static_cast<int>(std::clamp<std::int64_t>(def_.budget, 0, INT_MAX)));
     if (def_.time_limit_ms > 0.0) model.setMaximumSeconds(def_.time_limit_ms / 1000.0);
+    if (def_.gap > 0.0) model.setAllowableFractionGap(def_.gap);
     const std::vector<double> start = greedy_start(problem, columns);
     model.setBestSolution(start.data(), static_cast<int>(start.size()), COIN_DBL_MAX, true);
     const StopHandler stop_handler(&model, def_.stop);
     model.passInEventHandler(&stop_handler);
+    const auto* events = dynamic_cast<const StopHandler*>(model.getEventHandler());
     // CBC's own handler sees nodes only; its LPs (the root's of a large round takes seconds)
     // stop within an iteration by Clp's.
     if (auto* clp = dynamic_cast<OsiClpSolverInterface*>(model.solver()))
@@ -110,7 +121,12 @@ SolveResult CbcSolver::solve(const WdpProblem& problem) {
     result.status = status_of(model);
     result.nodes = model.getNodeCount();
     // CBC minimises the negated value: its best possible objective is minus our bound.
-    result.bound = -model.getBestPossibleObjValue();
+    // Stopped on the gap tolerance, CBC's own figure is its incumbent: the bound is then the
+    // best possible objective of its last event, or the root LP's when that is higher.
+    result.bound =
+        -(model.secondaryStatus() == kStoppedOnGap
+              ? std::max(events != nullptr ? events->best_possible() : -COIN_DBL_MAX, model.getContinuousObjective())
+              : model.getBestPossibleObjValue());
     if (result.status == SolveStatus::Failed) return result;
     const double* x = model.bestSolution();
     for (std::size_t c = 0; c < columns.size(); ++c) {

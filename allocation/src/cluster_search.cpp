@@ -60,15 +60,19 @@ ClusterResult improve_by_clusters(const ColumnPool& pool, const std::vector<int>
                                   const std::function<bool()>& out_of_time) {
   ClusterResult out;
   std::vector<int> pick(static_cast<std::size_t>(pool.agents), -1);  // agent -> its column
-  for (int c : packing) pick[static_cast<std::size_t>(pool.agent[static_cast<std::size_t>(c)])] = c;
+  double value = 0.0;                                                // of the packing in `pick`
+  for (int c : packing) {
+    pick[static_cast<std::size_t>(pool.agent[static_cast<std::size_t>(c)])] = c;
+    value += pool.value[static_cast<std::size_t>(c)];
+  }
   const std::vector<std::vector<int>> related = related_agents(pool);
   std::vector<char> freed(static_cast<std::size_t>(pool.agents), 0);
   std::vector<std::uint64_t> fixed(static_cast<std::size_t>(pool.words), 0);
   bool gained = true;
-  while (gained && out.work < budget) {
+  while (gained && out.work < budget && value < def.target) {
     gained = false;
     for (int seed : seed_order(pick)) {
-      if (out.work >= budget || out_of_time()) break;
+      if (out.work >= budget || value >= def.target || out_of_time()) break;
       // The cluster: the seed and its most related agents.
       std::vector<int> cluster{seed};
       for (int b : related[static_cast<std::size_t>(seed)]) {
@@ -105,6 +109,7 @@ ClusterResult improve_by_clusters(const ColumnPool& pool, const std::vector<int>
       out.work += r.nodes;
       ++out.moves;
       if (!(r.objective > held + kMoveGain)) continue;
+      value += r.objective - held;
       for (int a : cluster) pick[static_cast<std::size_t>(a)] = -1;
       for (int s : r.chosen) {
         const int c = column_of[static_cast<std::size_t>(s)];

@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <vector>
 
 namespace mrta::allocation {
@@ -19,6 +20,9 @@ namespace mrta::allocation {
 struct ClusterDef {
   int agents = 8;                   ///< agents freed by a move (the seed and its most related)
   std::int64_t move_budget = 1000;  ///< work units of each move's sub-round solve
+  /// The moves stop once the packing is worth at least this much (the exact solver's gap
+  /// tolerance met); infinity: never.
+  double target = std::numeric_limits<double>::infinity();
 };
 
 /// What the search returns.

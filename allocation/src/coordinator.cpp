@@ -118,7 +118,7 @@ std::vector<std::size_t> liveness_picks(const ValidBids& valid, const std::vecto
 }  // namespace
 
 SolverDef solver_def(const AuctionDef& def, StopToken stop) {
-  return SolverDef{.budget = def.solve_budget, .time_limit_ms = def.solve_time_ms, .stop = stop};
+  return SolverDef{.budget = def.solve_budget, .time_limit_ms = def.solve_time_ms, .gap = def.solve_gap, .stop = stop};
 }
 
 Coordinator::Coordinator(const AuctionDef& def, std::unique_ptr<WinnerSolver> solver, StopToken stop)

@@ -390,10 +390,15 @@ SolveResult ExactSolver::solve(const WdpProblem& problem) {
   bool done = search.run(std::min(limit, kPlainBudget));
   double bound = search.open_bound();
   const Search* last = &search;
+  // The gap tolerance: the incumbent is proved within def_.gap of the optimum (relative to
+  // the bound), checked between phases and within the bounding ones; never met with gap 0.
+  auto close_enough = [&] {
+    return def_.gap > 0.0 && std::isfinite(bound) && bound - last->best() <= def_.gap * bound;
+  };
   std::optional<LpSolution> lp;
   std::optional<Search> priced;
   std::int64_t extra_work = 0;  // work units of cluster moves and the group bound
-  if (!done) {
+  if (!done && !close_enough()) {
     // The root runs even when no budget is left for a second search: its bound (and its
     // incumbents) are what an exhausted budget reports. Past it the search works on the pool
     // with the LP's cuts as rows: the same columns and packings, tighter bounds.
@@ -410,9 +415,12 @@ SolveResult ExactSolver::solve(const WdpProblem& problem) {
     std::optional<LpBranchResult> branched;
     if (lp->solved && past_plain > 0 && pool.agents > kClusters.agents &&
         pool.value.size() <=
-            static_cast<std::size_t>(kLpBranchColumnsPerAgent) * static_cast<std::size_t>(pool.agents)) {
+            static_cast<std::size_t>(kLpBranchColumnsPerAgent) * static_cast<std::size_t>(pool.agents) &&
+        !close_enough()) {
+      LpBranchDef branching = kLpBranch;
+      branching.gap = def_.gap;
       branched = lp_branch_and_bound(
-          rows, priced->best_choice(), kLpBranch, past_plain, [&] { return deadline.passed(); }, def_.stop);
+          rows, priced->best_choice(), branching, past_plain, [&] { return deadline.passed(); }, def_.stop);
       if (!branched->solved) branched.reset();
     }
     if (branched) {
@@ -421,7 +429,7 @@ SolveResult ExactSolver::solve(const WdpProblem& problem) {
       bound = std::min(bound, branched->bound);
       done = branched->proved;
       if (!done) priced->offer(improve_packing(rows, priced->best_choice(), kImprovePasses, kImproveCandidates));
-    } else {
+    } else if (!close_enough()) {
       // Rounds of more agents than a cluster, with a gap at the root worth closing, keep part
       // of the budget for cluster moves: past the root, the priced search rarely proves such a
       // round, and its incumbents improve less per node than those of the moves
@@ -442,33 +450,52 @@ SolveResult ExactSolver::solve(const WdpProblem& problem) {
         priced->set_deadline(deadline);
         bound = std::min(bound, priced->open_bound());
       }
-      if (!done && cluster_budget > 0) {
-        const Deadline moves_end = groups_run ? deadline.share(kClusterShare / (1.0 - kPricedShare)) : deadline;
-        const SubSolve sub = [&](const WdpProblem& round, std::int64_t budget) {
-          const SolverDef def{.budget = budget, .time_limit_ms = moves_end.left_ms(), .stop = def_.stop};
+      // Cluster moves with `budget` work units until `end`.
+      auto run_moves = [&](std::int64_t budget, const Deadline& end) {
+        if (done || budget <= 0 || close_enough()) return;
+        const SubSolve sub = [&](const WdpProblem& round, std::int64_t sub_budget) {
+          const SolverDef def{.budget = sub_budget, .time_limit_ms = end.left_ms(), .stop = def_.stop};
           return ExactSolver(def, false).solve(round);
         };
-        const ClusterResult moved = improve_by_clusters(pool, priced->best_choice(), kClusters, cluster_budget, sub,
-                                                        [&] { return moves_end.passed(); });
+        ClusterDef clusters = kClusters;
+        if (def_.gap > 0.0) clusters.target = bound * (1.0 - def_.gap);
+        const ClusterResult moved =
+            improve_by_clusters(pool, priced->best_choice(), clusters, budget, sub, [&] { return end.passed(); });
         priced->offer(moved.packing);
-        extra_work = moved.work;
-      }
-      if (!done) priced->offer(improve_packing(rows, priced->best_choice(), kImprovePasses, kImproveCandidates));
-      // What is left of the budget goes to a bound exact within groups of agents: past the
+        extra_work += moved.work;
+      };
+      // The bound exact within groups of agents, with `budget` work units until `end`: past the
       // root, nothing else lowers the bound of such rounds.
-      const std::int64_t left = limit - priced->nodes() - extra_work;
-      if (!done && groups_run && left >= kGroupMinBudget) {
-        const GroupBound groups = group_bound(rows, lp->x, lp->prices, priced->best_choice(), kGroups, left,
-                                              [&] { return deadline.passed(); });
+      auto run_groups = [&](std::int64_t budget, const Deadline& end) {
+        if (done || !groups_run || budget < kGroupMinBudget || close_enough()) return;
+        GroupBoundDef grouping = kGroups;
+        grouping.gap = def_.gap;
+        const GroupBound groups =
+            group_bound(rows, lp->x, lp->prices, priced->best_choice(), grouping, budget, [&] { return end.passed(); });
         extra_work += groups.work;
         priced->offer(groups.packing);
         bound = std::min(bound, groups.bound);
+      };
+      if (def_.gap > 0.0 && groups_run) {
+        // With a gap tolerance the group bound goes first, on its share of the budget and of the
+        // time: the packing of the root and the priced search is often within the tolerance of
+        // the bound it proves, and the moves, which then aim at that bound, cost more per node
+        // (docs/performance.md, "The gap tolerance").
+        run_groups(limit - priced->nodes() - cluster_budget,
+                   deadline.share((1.0 - kPricedShare - kClusterShare) / (1.0 - kPricedShare)));
+        run_moves(cluster_budget, deadline);
+        if (!done) priced->offer(improve_packing(rows, priced->best_choice(), kImprovePasses, kImproveCandidates));
+      } else {
+        run_moves(cluster_budget, groups_run ? deadline.share(kClusterShare / (1.0 - kPricedShare)) : deadline);
+        if (!done) priced->offer(improve_packing(rows, priced->best_choice(), kImprovePasses, kImproveCandidates));
+        // What is left of the budget goes to the group bound.
+        run_groups(limit - priced->nodes() - extra_work, deadline);
       }
       // Whatever the moves and the group bound left goes back to the priced search, which
       // starts again from the root with their incumbent (rounds of a dozen agents are often
       // proved this way).
       if (!done && moves && limit > kPlainBudget && limit - extra_work > priced->nodes() &&
-          bound > priced->best() + kTolerance) {
+          bound > priced->best() + kTolerance && !close_enough()) {
         done = priced->run(limit - extra_work);
         bound = std::min(bound, priced->open_bound());
       }

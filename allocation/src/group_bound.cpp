@@ -11,6 +11,7 @@
 #include <CoinError.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <numeric>
 #include <set>
@@ -158,6 +159,10 @@ GroupBound group_bound(const ColumnPool& pool, const std::vector<double>& x, con
         .push_back(c);
   double best = 0.0;
   for (int c : incumbent) best += pool.value[static_cast<std::size_t>(c)];
+  // The bound is within the tolerance of the best packing (relative to the bound).
+  auto close_enough = [&] {
+    return def.gap > 0.0 && std::isfinite(out.bound) && out.bound - best <= def.gap * out.bound;
+  };
   auto offer = [&](const std::vector<std::vector<int>>& per_group) {
     std::vector<int> joined;
     for (const auto& packing : per_group) joined.insert(joined.end(), packing.begin(), packing.end());
@@ -230,7 +235,7 @@ GroupBound group_bound(const ColumnPool& pool, const std::vector<double>& x, con
     }
     bool heuristic = def.heuristic_cap > 0;
     bool smooth = !centre.empty();
-    for (int it = 0; it < def.iterations && out.work < budget && !out_of_time(); ++it) {
+    for (int it = 0; it < def.iterations && out.work < budget && !close_enough() && !out_of_time(); ++it) {
       if (!master.solve()) break;
       ++out.iterations;
       const std::vector<double> dual = master.prices();

@@ -32,6 +32,7 @@ struct GroupBoundDef {
   int iterations = 200;            ///< rounds of column generation at most
   std::int64_t heuristic_cap = 0;  ///< nodes of each group search while searches are short (0: never short)
   double smoothing = 0.0;          ///< weight of the lowest U's prices in the prices searched, in [0, 1)
+  double gap = 0.0;                ///< > 0: stop once the bound is within this relative gap of the best packing
 };
 
 /// What the bound found.

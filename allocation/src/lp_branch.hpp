@@ -24,6 +24,7 @@ namespace mrta::allocation {
 struct LpBranchDef {
   int iterations = 100000;        ///< simplex pivots at most, each node
   std::int64_t pivot_units = 20;  ///< work units a simplex pivot counts for (a node counts for one more)
+  double gap = 0.0;               ///< > 0: stop once every open node is within this relative gap of the packing
 };
 
 /// What the search found.

@@ -104,6 +104,13 @@ std::vector<ParamSpec> sealed_bid_params() {
        kMaxSolveTimeMs,
        {},
        "> 0: wall-clock cap per winner determination, ms (not reproducible); 0: none"},
+      {"auction.solve_gap",
+       ParamType::Real,
+       "0",
+       0.0,
+       1.0,
+       {},
+       "> 0: a winner determination may stop once proved within this relative gap; 0: prove the optimum"},
       {"auction.idle", ParamType::Choice, "work", 0.0, 0.0, {"work", "wait"}, "what agents left without a winner do"},
       keep_target_param(),
   };

@@ -175,6 +175,7 @@ void add_solve(CLI::App& app, Commands& commands) {
   c->add_option("--budget", a.budget, "Work units (search nodes)")->capture_default_str();
   c->add_option("--time-limit", a.time_limit_ms,
                 "Also stop after this many ms of wall time (0: none; the result then depends on the machine)");
+  c->add_option("--gap", a.gap, "Stop once proved within this relative gap, e.g. 0.01 (0: prove the optimum)");
 }
 
 void add_bound(CLI::App& app, Commands& commands) {

@@ -67,11 +67,14 @@ int solve_command(const SolveArgs& args, std::ostream& out) {
   if (args.budget < 0) throw InputError("--budget", "must be >= 0, got " + std::to_string(args.budget));
   if (!(args.time_limit_ms >= 0.0) || !std::isfinite(args.time_limit_ms))
     throw InputError("--time-limit", "must be a finite number >= 0, got " + io::format_number(args.time_limit_ms));
+  if (!(args.gap >= 0.0 && args.gap <= 1.0))
+    throw InputError("--gap", "must be a number in [0, 1], got " + io::format_number(args.gap));
   const io::RoundFile round = io::read_round(args.round, interrupt_token());
   const RoundProgram program = round_program(round);
   auto solver = allocation::make_solver(
       name,
-      allocation::SolverDef{.budget = args.budget, .time_limit_ms = args.time_limit_ms, .stop = interrupt_token()});
+      allocation::SolverDef{
+          .budget = args.budget, .time_limit_ms = args.time_limit_ms, .gap = args.gap, .stop = interrupt_token()});
   const auto t0 = std::chrono::steady_clock::now();
   const allocation::SolveResult result = solver->solve(program.problem);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -85,6 +88,7 @@ int solve_command(const SolveArgs& args, std::ostream& out) {
         << " columns\n";
   out << "solver: " << name << ", budget " << args.budget;
   if (args.time_limit_ms > 0.0) out << ", time limit " << io::format_number(args.time_limit_ms) << " ms";
+  if (args.gap > 0.0) out << ", gap tolerance " << io::format_number(args.gap);
   out << "\n";
   out << "status: " << to_string(result.status) << "\n";
   out << "objective: " << io::format_number(result.objective) << "\n";

@@ -53,6 +53,27 @@ TEST(ClusterSearch, ShiftsAChainThatOneAgentMovesCannot) {
   EXPECT_EQ(pairs.moves, 3);  // one cycle over the three seeds
 }
 
+// A target value ends the moves once the packing is worth it: none when it already is, and
+// after the gaining move when that reaches it.
+TEST(ClusterSearch, StopsAtTheTargetValue) {
+  const ColumnPool pool = fixtures::pool_of_all(chain());
+  const std::vector<int> held{0, 2};  // worth 20
+  ClusterDef def{3, 1000};
+  def.target = 20.0;
+  const ClusterResult reached = improve_by_clusters(pool, held, def, 100000, exact_sub(), fixtures::never);
+  EXPECT_EQ(reached.packing, held);
+  EXPECT_EQ(reached.moves, 0);
+  def.target = 25.0;
+  const ClusterResult after_gain = improve_by_clusters(pool, held, def, 100000, exact_sub(), fixtures::never);
+  EXPECT_DOUBLE_EQ(packing_worth(pool, after_gain.packing), 28.0);
+  EXPECT_EQ(after_gain.improving, 1);
+  // Without the target the moves go on after the gain, through another cycle of seeds.
+  const ClusterResult on = improve_by_clusters(pool, held, ClusterDef{3, 1000}, 100000, exact_sub(), fixtures::never);
+  EXPECT_EQ(on.packing, after_gain.packing);
+  EXPECT_LT(after_gain.moves, on.moves);
+  EXPECT_LT(after_gain.work, on.work);
+}
+
 TEST(ClusterSearch, RelatedAgentsByTasksShared) {
   const ColumnPool pool = fixtures::pool_of_all(chain());
   // Agent 0's tasks {1,2,3} meet agent 1's {3,4,5} in one task and agent 2's {0,1} in one.

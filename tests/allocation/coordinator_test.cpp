@@ -244,6 +244,23 @@ TEST(Coordinator, NamesAnInjectedSolver) {
   EXPECT_EQ(out.assignments[0].bid, 0);
 }
 
+// The auction section's limits reach the solver as they are: budget, wall-clock cap and gap
+// tolerance (all three off or at their defaults in the paper's scenarios).
+TEST(Coordinator, SolverLimitsComeFromTheAuctionSection) {
+  AuctionDef def;
+  const SolverDef defaults = solver_def(def, {});
+  EXPECT_EQ(defaults.budget, kDefaultSolveBudget);
+  EXPECT_EQ(defaults.time_limit_ms, 0.0);
+  EXPECT_EQ(defaults.gap, 0.0);
+  def.solve_budget = 20000;
+  def.solve_time_ms = 180.0;
+  def.solve_gap = 0.01;
+  const SolverDef set = solver_def(def, {});
+  EXPECT_EQ(set.budget, 20000);
+  EXPECT_EQ(set.time_limit_ms, 180.0);
+  EXPECT_EQ(set.gap, 0.01);
+}
+
 TEST(Coordinator, UnknownSolverNameIsAnError) {
   AuctionDef def;
   def.solver = "simplex";

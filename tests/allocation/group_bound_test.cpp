@@ -117,6 +117,33 @@ TEST(GroupBound, NeverBelowTheOptimumAndExactForOneGroup) {
   }
 }
 
+// A gap tolerance ends the column generation once the bound is within it of the best
+// packing: the two five-cycles with one agent idle in the incumbent (30 of 40) and the LP at
+// 50. A tolerance of 0.45 is met by the first bound (at most 50: (50 - 30) / 50 = 0.4);
+// one of 0.2 needs the bound to fall to 37.5 or the packing to rise, and it still ends valid.
+TEST(GroupBound, AGapToleranceStopsWithinIt) {
+  const WdpProblem p = two_five_cycles();
+  const ColumnPool pool = fixtures::pool_of_all(p);
+  const std::vector<double> half(pool.value.size(), 0.5);
+  const std::vector<double> prices(10, 5.0);  // the LP's duals: 5 a task
+  const std::vector<int> incumbent{0, 2, 5};  // 30: two bundles of the first cycle, one of the second
+  GroupBoundDef def{8, 200};
+  const GroupBound full = group_bound(pool, half, prices, incumbent, def, 1000000, fixtures::never);
+  ASSERT_TRUE(full.converged);
+  EXPECT_NEAR(full.bound, 40.0, 1e-9);
+  def.gap = 0.45;
+  const GroupBound loose = group_bound(pool, half, prices, incumbent, def, 1000000, fixtures::never);
+  EXPECT_EQ(loose.iterations, 0);  // the bound at the start prices is within it
+  EXPECT_GE(loose.bound, 40.0 - 1e-9);
+  EXPECT_LE(loose.bound - packing_value(p, loose.packing), 0.45 * loose.bound + 1e-9);
+  def.gap = 0.2;
+  const GroupBound tight = group_bound(pool, half, prices, incumbent, def, 1000000, fixtures::never);
+  EXPECT_GE(tight.bound, 40.0 - 1e-9);
+  EXPECT_LE(tight.bound - packing_value(p, tight.packing), 0.2 * tight.bound + 1e-9);
+  EXPECT_LE(tight.iterations, full.iterations);
+  EXPECT_LE(tight.work, full.work);
+}
+
 // Through the exact solver: four seven-cycles of agents (agent i of a cycle bids on its tasks
 // {i, i+1} and, for less, on {i} alone). The LP splits every cycle, the 28 agents are too
 // many for the search to finish in its share of the budget, and cluster moves end early

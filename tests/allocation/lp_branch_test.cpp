@@ -135,6 +135,33 @@ TEST(LpBranch, ABudgetOrAStopLeavesAValidBound) {
   }
 }
 
+// A gap tolerance ends the search once every open node is within it of the packing: the
+// bound stays valid, the gap is within the tolerance, and no more nodes are solved than
+// without it (fewer on some rounds).
+TEST(LpBranch, AGapToleranceStopsWithinIt) {
+  Rng rng(321);
+  std::int64_t saved = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    const WdpProblem p = auction_round(rng, 60, 40);
+    const ColumnPool pool = fixtures::pool_of_all(p);
+    const LpBranchResult full = lp_branch_and_bound(pool, {}, LpBranchDef{}, kLots, fixtures::never);
+    ASSERT_TRUE(full.proved) << trial;
+    for (double gap : {0.002, 0.02, 0.2}) {
+      LpBranchDef def;
+      def.gap = gap;
+      const LpBranchResult r = lp_branch_and_bound(pool, {}, def, kLots, fixtures::never);
+      const std::string what = "trial " + std::to_string(trial) + ", gap " + std::to_string(gap);
+      EXPECT_TRUE(packs(p, r.packing)) << what;
+      EXPECT_LE(r.value, full.value + 1e-9) << what;
+      EXPECT_GE(r.bound, full.value - 1e-6) << what;
+      EXPECT_LE(r.bound - r.value, gap * r.bound + 1e-9) << what;
+      EXPECT_LE(r.nodes, full.nodes) << what;
+      saved += full.nodes - r.nodes;
+    }
+  }
+  EXPECT_GT(saved, 0);
+}
+
 TEST(LpBranch, RerunsAgree) {
   Rng rng(5);
   const WdpProblem p = auction_round(rng, 80, 50);

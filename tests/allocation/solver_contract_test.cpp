@@ -305,6 +305,29 @@ TYPED_TEST(SolverContract, WallClockCapReportsAValidBound) {
   }
 }
 
+// A gap tolerance lets a solve stop once proved within it: the answer is as honest as ever
+// (a packing, a bound covering the optimum, Optimal only at it) and its relative gap is at
+// most the tolerance, with no budget to stop it first. Rounds of 10-13 agents with 30-70
+// columns each reach every bounding step of the exact solver (the LP branch and bound on
+// those of few columns, the moves and the group bound on the others).
+TYPED_TEST(SolverContract, GapToleranceStopsWithinIt) {
+  Rng rng(93);
+  auto full = this->solver();
+  for (int i = 0; i < 6; ++i) {
+    const WdpProblem p = clustered_problem(rng, 10 + static_cast<int>(rng.below(4)),
+                                           14 + static_cast<int>(rng.below(8)), 30 + static_cast<int>(rng.below(40)));
+    const SolveResult best = full->solve(p);
+    ASSERT_EQ(best.status, SolveStatus::Optimal) << "instance " << i;
+    for (double gap : {0.001, 0.02, 0.1, 1.0}) {
+      const std::string what = "instance " + std::to_string(i) + " gap " + std::to_string(gap);
+      const SolveResult r =
+          make_solver(TypeParam::kName, SolverDef{.budget = std::int64_t{1} << 40, .gap = gap, .stop = {}})->solve(p);
+      expect_honest_answer(p, r, best, what);
+      EXPECT_LE(relative_gap(r), gap + 1e-12) << what;
+    }
+  }
+}
+
 // A combinatorial auction (goods = tasks 0-3, bidders = agents 0-3, each bidder wins at
 // most one of its XOR bids). Bidder 0: {0,1} 6, {2} 3, {0,1,2,3} 10; bidder 1: {1,2} 5, {3} 4;
 // bidder 2: {0} 3, {2,3} 6; bidder 3: {1} 2.5, {3} 4.2. Enumerating all 3*3*3*3 choices,

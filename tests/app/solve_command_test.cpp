@@ -102,6 +102,15 @@ TEST(SolveCommand, CombinatorialAuctionKnownOptimumWithEverySolver) {
     EXPECT_EQ(field(capped.text, "status"), "optimal") << solver;
     EXPECT_EQ(field(capped.text, "solver"), std::string(solver) + ", budget 500000, time limit 60000 ms");
   }
+  // A gap tolerance is stated, and whatever it stops at is within it, with a bound covering 12.5.
+  for (const char* solver : {"exact", "cbc"}) {
+    const Output loose = run("solve " + file + " --solver " + solver + " --gap 0.5");
+    ASSERT_EQ(loose.status, 0) << loose.text;
+    EXPECT_EQ(field(loose.text, "solver"), std::string(solver) + ", budget 500000, gap tolerance 0.5");
+    EXPECT_GE(std::stod(field(loose.text, "bound")), 12.5 - 1e-9) << loose.text;
+    EXPECT_LE(std::stod(field(loose.text, "objective")), 12.5 + 1e-9) << loose.text;
+    EXPECT_LE(std::stod(field(loose.text, "gap")), 0.5) << loose.text;
+  }
   // A budget of 0 nodes: whatever is returned is feasible, and the bound covers 12.5.
   const Output limited = run("solve " + file + " --budget 0");
   ASSERT_EQ(limited.status, 0) << limited.text;
@@ -161,6 +170,11 @@ TEST(SolveCommand, MalformedInputExitsTwoNamingThePlace) {
     const Output bad_limit = run("solve " + file + " --time-limit " + limit);
     EXPECT_EQ(bad_limit.status, 2) << limit << ": " << bad_limit.text;
     EXPECT_NE(bad_limit.text.find("--time-limit"), std::string::npos) << bad_limit.text;
+  }
+  for (const char* gap : {"-0.1", "1.5", "nan"}) {
+    const Output bad_gap = run("solve " + file + " --gap " + gap);
+    EXPECT_EQ(bad_gap.status, 2) << gap << ": " << bad_gap.text;
+    EXPECT_NE(bad_gap.text.find("--gap"), std::string::npos) << bad_gap.text;
   }
   fs::remove_all(dir);
 }

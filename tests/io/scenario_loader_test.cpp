@@ -47,6 +47,7 @@ auction:
   beta: 0.25
   gamma: 0.01
   solver: exact
+  solve_gap: 0.01
   planner: astar
 render: {snapshots: [0, 100, 275, 520], video: true, scale: 3, every: 2, fps: 24, step_counter: false, legend: true}
 )");
@@ -81,6 +82,7 @@ render: {snapshots: [0, 100, 275, 520], video: true, scale: 3, every: 2, fps: 24
   EXPECT_DOUBLE_EQ(d.auction.beta, 0.25);
   EXPECT_DOUBLE_EQ(d.auction.gamma, 0.01);
   EXPECT_EQ(d.auction.solver, "exact");
+  EXPECT_DOUBLE_EQ(d.auction.solve_gap, 0.01);
   EXPECT_EQ(d.auction.planner, "astar");
   EXPECT_EQ(d.render.snapshots, (std::vector<std::int64_t>{0, 100, 275, 520}));
   EXPECT_TRUE(d.render.video);

@@ -270,6 +270,7 @@ void read_auction(const Section& top, ScenarioDef& def) {
   if (a.has("solve_budget"))
     auction.solve_budget = read_int(a.reporter(), a.at("solve_budget"), a.path("solve_budget"), 0, kMaxSolveBudget);
   auction.solve_time_ms = a.real("solve_time_ms", RealRange{0.0, kMaxSolveTimeMs}, auction.solve_time_ms);
+  auction.solve_gap = a.real("solve_gap", RealRange{0.0, 1.0}, auction.solve_gap);
   auction.planner = a.choice("planner", names_of(planning::planners()), planning::planners().default_name());
   auction.idle = a.choice("idle", {"work", "wait"}, auction.idle);
   auction.keep_target = a.boolean("keep_target", auction.keep_target);

@@ -25,8 +25,8 @@ struct SchemaSection {
 // several methods share, each read into a typed AuctionDef field (docs/extending.md).
 const std::vector<std::string_view>& common_auction_keys() {
   static const std::vector<std::string_view> keys = {
-      "period", "method", "reward",       "alpha",         "widths",  "depth", "bundles", "beta",
-      "gamma",  "solver", "solve_budget", "solve_time_ms", "planner", "idle",  "tree",    "keep_target"};
+      "period", "method",       "reward",        "alpha",     "widths",  "depth", "bundles", "beta",       "gamma",
+      "solver", "solve_budget", "solve_time_ms", "solve_gap", "planner", "idle",  "tree",    "keep_target"};
   return keys;
 }
 

@@ -14,7 +14,7 @@
 namespace mrta::allocation {
 
 /// The limits of a round's winner determination from the auction section
-/// (`auction.solve_budget`, `auction.solve_time_ms`).
+/// (`auction.solve_budget`, `auction.solve_time_ms`, `auction.solve_gap`).
 SolverDef solver_def(const AuctionDef& def, StopToken stop);
 
 /// The coordinator half of the sealed-bid auction.

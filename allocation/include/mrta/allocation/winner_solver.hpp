@@ -44,12 +44,17 @@ struct SolveResult {
 double relative_gap(const SolveResult& result);
 
 /// Limits. The budget is a count, so that reruns agree bit for bit; the wall-clock cap is
-/// off by default because an answer that depends on the machine's speed is not reproducible.
+/// off by default because an answer that depends on the machine's speed is not reproducible;
+/// the gap tolerance ends a solve early where it has proved enough.
 struct SolverDef {
   /// Work units (search nodes) per solve; past it the solver returns its incumbent and bound.
   std::int64_t budget = mrta::kDefaultSolveBudget;
   double time_limit_ms = 0.0;  ///< > 0: also stop after this much wall time (not reproducible)
-  StopToken stop;              ///< polled during the search; a stop throws mrta::Interrupted
+  /// > 0: the solver may stop once its relative gap (bound - objective) / bound is at most
+  /// this, reporting that bound (status `optimal` only when proved); 0: prove the optimum.
+  /// Reproducible: the solvers test it at points their work counts fix.
+  double gap = 0.0;
+  StopToken stop;  ///< polled during the search; a stop throws mrta::Interrupted
 };
 
 /// Solves set-packing instances (the registered ones: `mrtasim methods`). Deterministic: same

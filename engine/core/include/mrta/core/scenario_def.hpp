@@ -113,6 +113,9 @@ struct AuctionDef {
   /// > 0: also end a round's winner determination after this many ms of wall time. Off by
   /// default: an answer that depends on the machine's speed is not reproducible.
   double solve_time_ms = 0.0;
+  /// > 0: a round's winner determination may stop once its relative gap is at most this
+  /// (0.01: within 1% of the optimum, proved); 0: prove the optimum within the budget.
+  double solve_gap = 0.0;
   std::string planner;  ///< agents' TravelCost: a registered planner
   /// Agents the optimum leaves idle: "work" = take their best leftover bid on free tasks even
   /// at utility <= 0; "wait" = stay idle unless every agent is idle (docs/method.md).
