@@ -3,6 +3,7 @@
 #   OUT/<target>.csv        each Google Benchmark target (bench/bench_*.cpp), its CSV output
 #   OUT/rounds.csv          winner determination per real 4x50 round: exact and CBC on the same rounds
 #   OUT/rounds_large.csv    the same for the 16x200 and 50x500 rounds (exact; a 20000-node budget)
+#   OUT/rounds_large_gap.csv the 16x200 rounds at the default budget with a 1% gap tolerance (exact)
 #   OUT/rounds_auctions.csv the same for combinatorial auctions in the CATS format (exact and CBC)
 #   OUT/rounds_summary.csv  per workload and solver: median, p95, max ms, optimal rounds, worst gap
 #   OUT/machine.txt         what it ran on (cores, CPU, commit)
@@ -101,6 +102,10 @@ if [ "$quick" = 0 ]; then
   [ "${MRTA_BENCH_CBC_LARGE:-0}" = 1 ] && large="exact,cbc"
   "$build/bench/bench_rounds" --solvers "$large" --budget 20000 --out "$out/rounds_large.csv" \
     "$rounds/16x200" "$rounds/50x500" | tail -n +2 >>"$out/rounds_summary.csv"
+  # The 16x200 rounds again at the default budget with a gap tolerance of 1%
+  # (`auction.solve_gap: 0.01`): the summary's workload is 16x200-gap0.01.
+  "$build/bench/bench_rounds" --solvers exact --gap 0.01 --out "$out/rounds_large_gap.csv" "$rounds/16x200" |
+    tail -n +2 | sed 's/^16x200,/16x200-gap0.01,/' >>"$out/rounds_summary.csv"
 fi
 
 {
