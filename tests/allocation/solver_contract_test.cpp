@@ -324,6 +324,14 @@ TYPED_TEST(SolverContract, GapToleranceStopsWithinIt) {
           make_solver(TypeParam::kName, SolverDef{.budget = std::int64_t{1} << 40, .gap = gap, .stop = {}})->solve(p);
       expect_honest_answer(p, r, best, what);
       EXPECT_LE(relative_gap(r), gap + 1e-12) << what;
+      // With a wall-clock cap too, whichever ends the solve first, the answer stays honest.
+      for (double cap : {1e-3, 5.0}) {
+        const SolveResult capped =
+            make_solver(TypeParam::kName,
+                        SolverDef{.budget = std::int64_t{1} << 40, .time_limit_ms = cap, .gap = gap, .stop = {}})
+                ->solve(p);
+        expect_honest_answer(p, capped, best, what + " cap " + std::to_string(cap));
+      }
     }
   }
 }
