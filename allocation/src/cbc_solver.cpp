@@ -122,7 +122,7 @@ SolveResult CbcSolver::solve(const WdpProblem& problem) {
     result.nodes = model.getNodeCount();
     // CBC minimises the negated value: its best possible objective is minus our bound.
     // Stopped on the gap tolerance, CBC's own figure is its incumbent: the bound is then the
-    // best possible objective of its last event, or the root LP's when that is higher.
+    // best possible objective of its last event, or the root LP's when that is tighter.
     result.bound =
         -(model.secondaryStatus() == kStoppedOnGap
               ? std::max(events != nullptr ? events->best_possible() : -COIN_DBL_MAX, model.getContinuousObjective())
