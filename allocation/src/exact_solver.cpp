@@ -392,9 +392,7 @@ SolveResult ExactSolver::solve(const WdpProblem& problem) {
   const Search* last = &search;
   // The gap tolerance: the incumbent is proved within def_.gap of the optimum (relative to
   // the bound), checked between phases and within the bounding ones; never met with gap 0.
-  auto close_enough = [&] {
-    return def_.gap > 0.0 && std::isfinite(bound) && bound - last->best() <= def_.gap * bound;
-  };
+  auto close_enough = [&] { return within_gap(bound, last->best(), def_.gap); };
   std::optional<LpSolution> lp;
   std::optional<Search> priced;
   std::int64_t extra_work = 0;  // work units of cluster moves and the group bound

@@ -11,7 +11,6 @@
 #include <CoinError.hpp>
 
 #include <algorithm>
-#include <cmath>
 #include <limits>
 #include <numeric>
 #include <set>
@@ -160,9 +159,7 @@ GroupBound group_bound(const ColumnPool& pool, const std::vector<double>& x, con
   double best = 0.0;
   for (int c : incumbent) best += pool.value[static_cast<std::size_t>(c)];
   // The bound is within the tolerance of the best packing (relative to the bound).
-  auto close_enough = [&] {
-    return def.gap > 0.0 && std::isfinite(out.bound) && out.bound - best <= def.gap * out.bound;
-  };
+  auto close_enough = [&] { return within_gap(out.bound, best, def.gap); };
   auto offer = [&](const std::vector<std::vector<int>>& per_group) {
     std::vector<int> joined;
     for (const auto& packing : per_group) joined.insert(joined.end(), packing.begin(), packing.end());

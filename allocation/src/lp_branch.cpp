@@ -107,8 +107,7 @@ class Branching {
       }
       // The heap's front is its highest bound, so the open bound is known without a scan.
       const double open = std::max({current->bound, queue.empty() ? -kInf : queue.front().bound, lost});
-      const bool close_enough = def_.gap > 0.0 && std::isfinite(open) && open - out.value <= def_.gap * open;
-      if (close_enough || out.work >= budget || out_of_time()) {
+      if (within_gap(open, out.value, def_.gap) || out.work >= budget || out_of_time()) {
         out.bound = std::max(out.value, open);
         return out;
       }

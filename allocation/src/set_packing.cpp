@@ -95,6 +95,10 @@ double relative_gap(const SolveResult& result) {
   return std::clamp((result.bound - result.objective) / result.bound, 0.0, 1.0);
 }
 
+bool within_gap(double bound, double objective, double gap) {
+  return gap > 0.0 && std::isfinite(bound) && bound - objective <= gap * bound;
+}
+
 double packing_value(const WdpProblem& problem, const std::vector<int>& chosen) {
   double sum = 0.0;
   for (int j : chosen) sum += problem.columns[static_cast<std::size_t>(j)].value;

@@ -43,6 +43,10 @@ struct SolveResult {
 /// 1 when nothing is known; 0 for an empty program (bound 0).
 double relative_gap(const SolveResult& result);
 
+/// True when a gap tolerance `gap` > 0 is met: `bound` is finite and `bound - objective` is
+/// at most `gap x bound` (the relative gap above, before its clamping). Never with gap 0.
+bool within_gap(double bound, double objective, double gap);
+
 /// Limits. The budget is a count, so that reruns agree bit for bit; the wall-clock cap is
 /// off by default because an answer that depends on the machine's speed is not reproducible;
 /// the gap tolerance ends a solve early where it has proved enough.
