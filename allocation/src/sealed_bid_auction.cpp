@@ -79,7 +79,7 @@ std::unique_ptr<AllocationMethod> make_sealed_bid_auction(
 
 std::vector<ParamSpec> sealed_bid_params() {
   return {
-      {"auction.reward", ParamType::Real, "300", 0.0, 1e300, {}, "R_t, reward of one task (cost units: map units)"},
+      {"auction.reward", ParamType::Real, "300", 0.0, kMaxReward, {}, "R_t, reward of one task (map units)"},
       {"auction.alpha", ParamType::Real, "0.7", 0.0, 1.0, {}, "diminishing reward factor of R_tot, in (0, 1)"},
       {"auction.beta", ParamType::Real, "0.5", 0.0, 1e300, {}, "switching penalty factor"},
       {"auction.gamma", ParamType::Real, "0.005", 0.0, 1e300, {}, "switching penalty decay, 1/map unit"},

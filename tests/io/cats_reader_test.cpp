@@ -115,6 +115,7 @@ TEST(CatsReader, MalformedFilesNameThePlace) {
       {"no price", head + "0 #\n", "4:3", "bid 0 has no price"},
       {"price not a number", head + "0 abc 1 #\n", "4:3", "finite number, got 'abc'"},
       {"price infinite", head + "0 inf 1 #\n", "4:3", "finite number"},
+      {"price too large", head + "0 1e25 1 #\n", "4:3", "must be within -1e15..1e15, got '1e25'"},
       {"good out of range", head + "0 5 4 #\n", "4:5", "good 4 is out of range in bid 0"},
       {"good negative", head + "0 5 -1 #\n", "4:5", "good -1 is out of range"},
       {"good not an integer", head + "0 5 1.5 #\n", "4:5", "a good is an integer, got '1.5'"},

@@ -157,6 +157,8 @@ class CatsReader {
     const auto [end, ec] = std::from_chars(at.text.data(), at.text.data() + at.text.size(), v);
     if (ec != std::errc{} || end != at.text.data() + at.text.size() || !std::isfinite(v))
       fail(at, "the price of " + bid_name(bid) + " must be a finite number, got '" + std::string(at.text) + "'");
+    if (std::abs(v) > kMaxUtility)
+      fail(at, "the price of " + bid_name(bid) + " must be within -1e15..1e15, got '" + std::string(at.text) + "'");
     return v;
   }
 

@@ -9,6 +9,7 @@
 
 #include <limits>
 #include <utility>
+#include <vector>
 
 namespace mrta::io {
 
@@ -373,6 +374,13 @@ class YamlToJson {
     Kind kind = Kind::Null;
     bool flag = false;
     std::uint32_t begin = 0, count = 0;
+    if (node.IsMap() || node.IsSequence()) {
+      // A container reached again inside itself (`&a [*a]`) would expand without end: JSON
+      // has no such value.
+      for (const YAML::Node& up : open_)
+        if (up.is(node)) throw YAML::Exception(m, "this value holds itself through an alias: it has no JSON form");
+      open_.push_back(node);
+    }
     if (node.IsMap()) {
       kind = Kind::Object;
       for (const auto& kv : node) {
@@ -380,10 +388,12 @@ class YamlToJson {
         kids.push_back(convert(kv.second));
       }
       count = static_cast<std::uint32_t>(kids.size() / 2);
+      open_.pop_back();
     } else if (node.IsSequence()) {
       kind = Kind::Array;
       for (const auto& item : node) kids.push_back(convert(item));
       count = static_cast<std::uint32_t>(kids.size());
+      open_.pop_back();
     } else if (node.IsScalar()) {
       const std::string& s = node.Scalar();
       const bool plain = node.Tag() != "!";
@@ -415,6 +425,7 @@ class YamlToJson {
  private:
   JsonDocument& doc_;
   StopToken stop_;
+  std::vector<YAML::Node> open_;  // the containers being converted, outermost first
 };
 
 JsonDocument JsonDocument::from_yaml(const YAML::Node& root, StopToken stop) {

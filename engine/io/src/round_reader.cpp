@@ -164,6 +164,8 @@ class RoundReader {
     }
     // A dump writes a non-finite utility (a bid the coordinator drops) as null.
     out.utility = utility->is_null() ? -std::numeric_limits<double>::infinity() : read_real(*utility, at + ".utility");
+    if (std::abs(out.utility) > kMaxUtility && std::isfinite(out.utility))
+      fail(*utility, at + ".utility must be within -1e15..1e15, got " + std::string(utility->text()));
     return out;
   }
 

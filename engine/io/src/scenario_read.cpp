@@ -259,7 +259,7 @@ void read_auction(const Section& top, ScenarioDef& def) {
   AuctionDef& auction = def.auction;
   auction.period = a.integer("period", 1, 100000, auction.period);
   auction.method = a.choice("method", names_of(allocation::methods()), allocation::methods().default_name());
-  auction.reward = a.real("reward", RealRange{0.0, kInf, true, false}, auction.reward);
+  auction.reward = a.real("reward", RealRange{0.0, kMaxReward, true, false}, auction.reward);
   auction.alpha = a.real("alpha", RealRange{0.0, 1.0, true, true}, auction.alpha);
   read_tree_shape(a, auction);
   auction.tree = a.choice("tree", {"euclidean", "coupled"}, auction.tree);

@@ -93,6 +93,10 @@ inline constexpr double kMaxSolveTimeMs = 1e9;
 /// `auction:` the coordinator and the bidders. The plug-ins (method, solver, planner) are
 /// named by their registries; an empty name is the registry's default, which the scenario
 /// loader writes in, so a loaded scenario always names its plug-ins.
+/// The largest R_t a scenario may set: a bundle's value stays far below what the LP solvers
+/// of winner determination accept.
+inline constexpr double kMaxReward = 1e12;
+
 struct AuctionDef {
   int period = 5;                                         ///< steps between auction rounds
   std::string method;                                     ///< a registered method (`mrtasim methods`)

@@ -12,6 +12,10 @@
 
 namespace mrta::io {
 
+/// The largest magnitude of a bid's utility (or a CATS price) a round file may state: sums of
+/// a round's values stay exact to well below a unit, and far from what the LP solvers accept.
+inline constexpr double kMaxUtility = 1e15;
+
 /// One bid as the round file states it; `utility` is taken as given.
 struct RoundBid {
   AgentId agent = 0;
