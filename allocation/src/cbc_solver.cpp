@@ -90,6 +90,8 @@ SolveStatus status_of(const CbcModel& model) {
 
 SolveResult CbcSolver::solve(const WdpProblem& problem) {
   check_problem(problem);
+  if (const double scale = unit_scale(problem); scale != 1.0)
+    return unscaled(problem, solve(scaled_values(problem, scale)), scale);
   const std::vector<int> columns = positive_columns(problem);
   SolveResult result;
   result.status = SolveStatus::Optimal;

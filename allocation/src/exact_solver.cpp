@@ -32,6 +32,7 @@
 #include "set_packing.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -47,10 +48,10 @@ constexpr std::int64_t kPlainBudget = 1000;   // nodes searched with p = 0 befor
 constexpr std::size_t kRepriceDepth = 2;      // subtrees at levels 1..2 get their own prices
 constexpr std::size_t kRepriceMinAgents = 3;  // ... while at least this many agents remain
 constexpr DescentDef kRootDescent{300, 5};
-constexpr DescentDef kLpDescent{30, 3};                                      // heuristics around the LP prices
-constexpr LpDef kRootLp{100000, 10, 1500, CliqueDef{0.02, 100, 300}, true};  // see lp_relaxation.hpp
-constexpr int kImprovePasses = 20;                                           // local search sweeps over the agents
-constexpr int kImproveCandidates = 30;                                       // columns tried per agent and sweep
+constexpr DescentDef kLpDescent{30, 3};  // heuristics around the LP prices
+constexpr LpDef kRootLp{100000, 10, 1500, CliqueDef{0.02, 100, 300}, true, std::nullopt};  // see lp_relaxation.hpp
+constexpr int kImprovePasses = 20;      // local search sweeps over the agents
+constexpr int kImproveCandidates = 30;  // columns tried per agent and sweep
 constexpr DescentDef kNodeDescent{30, 3};
 constexpr ClusterDef kClusters{8, 1000};  // cluster moves (cluster_search.hpp), on rounds of more agents
 constexpr double kClusterGap = 0.005;     // ... when the root's relative gap is above this
@@ -66,7 +67,7 @@ constexpr std::int64_t kGroupMinBudget = 10000;  // the group bound runs when at
 // root to an LP-based branch and bound (lp_branch.hpp) instead: the search over agents is as
 // deep as the agents are many, and there the LP is close to integral (docs/performance.md).
 constexpr int kLpBranchColumnsPerAgent = 64;  // columns per agent at most, on average
-constexpr LpBranchDef kLpBranch{100000, 20};
+constexpr LpBranchDef kLpBranch{100000, 20, 0.0, std::nullopt};
 
 /// Task prices of one subtree and what follows from them.
 struct Pricing {
@@ -117,7 +118,13 @@ class Search {
         used_(static_cast<std::size_t>(pool.words), 0),
         pricing_(1),
         memo_(pool.words),
-        deadline_(deadline) {}
+        deadline_(deadline),
+        // A node's bound visits every agent left: with many agents (an auction's thousands of
+        // bidders) the deadline and stop requests are polled more often, so that they end the
+        // search as promptly as on a robot round.
+        poll_mask_(static_cast<std::int64_t>(
+                       std::bit_floor(std::max(1u, 1024u / static_cast<unsigned>(std::max(1, pool.agents))))) -
+                   1) {}
 
   /// Root prices: every column listed by reduced value; agents ordered by their best one.
   void set_root_prices(std::vector<double> prices);
@@ -166,6 +173,7 @@ class Search {
   MemoTable memo_;
   std::int64_t nodes_ = 0;
   Deadline deadline_;
+  std::int64_t poll_mask_ = 1023;  // the deadline is polled when (nodes_ & poll_mask_) == 0
   std::int64_t node_cap_ = 0;
   bool stopped_ = false;
   std::vector<OpenLevel> open_;  // one per expand() on the current path
@@ -258,7 +266,7 @@ double Search::best_reduced(int agent) const {
 
 void Search::dfs(std::size_t level, double gained) {
   if (stopped_) return;
-  if (++nodes_ > node_cap_ || ((nodes_ & 1023) == 0 && deadline_.passed())) {
+  if (++nodes_ > node_cap_ || ((nodes_ & poll_mask_) == 0 && deadline_.passed())) {
     stop_here();
     return;
   }
@@ -371,6 +379,8 @@ Descent root_prices(const ColumnPool& pool, const LpSolution& lp, Search& search
 
 SolveResult ExactSolver::solve(const WdpProblem& problem) {
   check_problem(problem);
+  if (const double scale = unit_scale(problem); scale != 1.0)
+    return unscaled(problem, solve(scaled_values(problem, scale)), scale);
   const std::vector<int> columns = undominated_columns(problem, positive_columns(problem), kTolerance);
   SolveResult result;
   result.status = SolveStatus::Optimal;
@@ -402,6 +412,7 @@ SolveResult ExactSolver::solve(const WdpProblem& problem) {
     // with the LP's cuts as rows: the same columns and packings, tighter bounds.
     LpDef root_lp = kRootLp;
     if (!root_cuts_) root_lp.cut_passes = 0;
+    root_lp.deadline = deadline.at;
     lp = solve_lp_relaxation(pool, root_lp, def_.stop);
     const ColumnPool& rows = lp->solved ? lp->pool : pool;
     priced.emplace(rows, deadline);
@@ -417,6 +428,7 @@ SolveResult ExactSolver::solve(const WdpProblem& problem) {
         !close_enough()) {
       LpBranchDef branching = kLpBranch;
       branching.gap = def_.gap;
+      branching.deadline = deadline.at;
       branched = lp_branch_and_bound(
           rows, priced->best_choice(), branching, past_plain, [&] { return deadline.passed(); }, def_.stop);
       if (!branched->solved) branched.reset();
@@ -450,7 +462,7 @@ SolveResult ExactSolver::solve(const WdpProblem& problem) {
       }
       // Cluster moves with `budget` work units until `end`.
       auto run_moves = [&](std::int64_t budget, const Deadline& end) {
-        if (done || budget <= 0 || close_enough()) return;
+        if (done || budget <= 0 || close_enough() || end.passed()) return;
         const SubSolve sub = [&](const WdpProblem& round, std::int64_t sub_budget) {
           const SolverDef def{.budget = sub_budget, .time_limit_ms = end.left_ms(), .stop = def_.stop};
           return ExactSolver(def, false).solve(round);
@@ -465,7 +477,7 @@ SolveResult ExactSolver::solve(const WdpProblem& problem) {
       // The bound exact within groups of agents, with `budget` work units until `end`: past the
       // root, nothing else lowers the bound of such rounds.
       auto run_groups = [&](std::int64_t budget, const Deadline& end) {
-        if (done || !groups_run || budget < kGroupMinBudget || close_enough()) return;
+        if (done || !groups_run || budget < kGroupMinBudget || close_enough() || end.passed()) return;
         GroupBoundDef grouping = kGroups;
         grouping.gap = def_.gap;
         const GroupBound groups =

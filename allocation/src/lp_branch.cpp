@@ -56,7 +56,7 @@ class Branching {
   Branching(const ColumnPool& pool, const LpBranchDef& def, StopToken stop)
       : pool_(pool), stop_(stop), def_(def), banned_at_(pool.value.size(), -1), key_(pool.value.size()) {
     lp_.setLogLevel(0);
-    stop_on_request(lp_, stop);
+    stop_on_request(lp_, stop, def.deadline);
     lp_.scaling(0);  // every coefficient is 1 (as at the root, lp_relaxation.cpp)
     lp_.setMaximumIterations(def.iterations);
     // An agent of one column needs no row: the column's own bound x <= 1 is its row (a
@@ -107,10 +107,14 @@ class Branching {
       }
       // The heap's front is its highest bound, so the open bound is known without a scan.
       const double open = std::max({current->bound, queue.empty() ? -kInf : queue.front().bound, lost});
-      if (within_gap(open, out.value, def_.gap) || out.work >= budget || out_of_time()) {
+      // A node's simplex may take the pivots the budget has left, no more: one it cannot
+      // finish stays open, so the work never passes the budget by more than a node's unit.
+      const std::int64_t pivots_left = (budget - out.work - 1) / std::max<std::int64_t>(def_.pivot_units, 1);
+      if (within_gap(open, out.value, def_.gap) || pivots_left <= 0 || out_of_time()) {
         out.bound = std::max(out.value, open);
         return out;
       }
+      lp_.setMaximumIterations(static_cast<int>(std::min<std::int64_t>(def_.iterations, pivots_left)));
       apply(current->fixes);
       // The dual simplex stops once its objective (a bound on the node, every iterate being
       // dual feasible) cannot beat the packing; the node is then pruned when its Lagrangian
@@ -130,6 +134,13 @@ class Branching {
           continue;
         }
         lp_.setDualObjectiveLimit(COIN_DBL_MAX);
+        const std::int64_t rest = (budget - out.work) / std::max<std::int64_t>(def_.pivot_units, 1);
+        if (rest <= 0) {
+          lost = std::max(lost, current->bound);
+          current.reset();
+          continue;
+        }
+        lp_.setMaximumIterations(static_cast<int>(std::min<std::int64_t>(def_.iterations, rest)));
         lp_.dual();
         stop_.throw_if_requested();
         out.work += def_.pivot_units * lp_.numberIterations();

@@ -11,6 +11,7 @@
 // >= 0, so Clp's tolerances cannot make it wrong); a node's dual simplex stops once it cannot
 // beat the incumbent, the Lagrangian bound confirming the prune; a node whose LP solution is
 // integral closes with that packing.
+#include "clp_stop.hpp"
 #include "lagrangian.hpp"
 #include "mrta/core/stop_token.hpp"
 
@@ -25,6 +26,7 @@ struct LpBranchDef {
   int iterations = 100000;        ///< simplex pivots at most, each node
   std::int64_t pivot_units = 20;  ///< work units a simplex pivot counts for (a node counts for one more)
   double gap = 0.0;               ///< > 0: stop once every open node is within this relative gap of the packing
+  WallDeadline deadline;          ///< a node's simplex running past it ends, the node left open (none: no cap)
 };
 
 /// What the search found.

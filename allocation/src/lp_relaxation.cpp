@@ -35,10 +35,10 @@ constexpr int kPricingRounds = 200;    // at most, per solve
 /// The model over a growing subset of the pool's columns.
 class Master {
  public:
-  Master(const ColumnPool& pool, int iterations, StopToken stop)
+  Master(const ColumnPool& pool, int iterations, StopToken stop, WallDeadline deadline = std::nullopt)
       : pool_(&pool), in_(pool.value.size(), -1), stop_(stop) {
     lp_.setLogLevel(0);
-    stop_on_request(lp_, stop);
+    stop_on_request(lp_, stop, deadline);
     // Every coefficient is 1: scaling buys nothing, and without it the same pivots run about
     // a quarter faster (measured on the 50 x 500 rounds, docs/performance.md).
     lp_.scaling(0);
@@ -252,7 +252,7 @@ LpSolution solve_lp_relaxation(const ColumnPool& pool, const LpDef& def, StopTok
   LpSolution out;
   if (pool.value.empty()) return out;
   try {
-    Master master(pool, def.iterations, stop);
+    Master master(pool, def.iterations, stop, def.deadline);
     if (!master.solve()) return out;
     out.pool = pool;
     out.bound = bound_of(master, out.pool, out.prices);

@@ -4,6 +4,7 @@
 // duals are the Lagrange prices that make the Lagrangian bound of lagrangian.hpp equal the LP
 // bound, which subgradient descent only approaches; its solution guides a dive for packings.
 #include "clique_cuts.hpp"
+#include "clp_stop.hpp"
 #include "lagrangian.hpp"
 #include "mrta/core/stop_token.hpp"
 
@@ -18,6 +19,7 @@ struct LpDef {
   long cut_pivots = 0;      ///< no pass starts once the passes so far took this many pivots
   CliqueDef cliques;        ///< each pass's separation
   bool dive = false;        ///< dive for a packing (below)
+  WallDeadline deadline;    ///< a simplex running past it ends unsolved (a wall-clock cap; none: no cap)
 };
 
 /// A solved root LP.

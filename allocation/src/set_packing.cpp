@@ -90,6 +90,7 @@ bool is_packing(const WdpProblem& problem, const std::vector<int>& chosen) {
 }
 
 double relative_gap(const SolveResult& result) {
+  if (result.status == SolveStatus::Optimal) return 0.0;  // proved, whatever the rounding of the two sums
   if (!std::isfinite(result.bound)) return 1.0;
   if (result.bound <= 0.0) return 0.0;
   return std::clamp((result.bound - result.objective) / result.bound, 0.0, 1.0);
@@ -103,6 +104,27 @@ double packing_value(const WdpProblem& problem, const std::vector<int>& chosen) 
   double sum = 0.0;
   for (int j : chosen) sum += problem.columns[static_cast<std::size_t>(j)].value;
   return sum;
+}
+
+double unit_scale(const WdpProblem& problem) {
+  double largest = 0.0;
+  for (const WdpColumn& c : problem.columns) largest = std::max(largest, c.value);
+  if (!(largest > 0.0) || largest >= 1.0) return 1.0;
+  int exponent = 0;
+  std::frexp(largest, &exponent);  // largest = m 2^exponent, m in [0.5, 1)
+  return std::ldexp(1.0, std::min(1 - exponent, 1000));
+}
+
+WdpProblem scaled_values(const WdpProblem& problem, double scale) {
+  WdpProblem out = problem;
+  for (WdpColumn& c : out.columns) c.value *= scale;
+  return out;
+}
+
+SolveResult unscaled(const WdpProblem& problem, SolveResult result, double scale) {
+  result.objective = packing_value(problem, result.chosen);
+  result.bound /= scale;
+  return result;
 }
 
 }  // namespace mrta::allocation

@@ -50,4 +50,16 @@ bool is_packing(const WdpProblem& problem, const std::vector<int>& chosen);
 /// Sum of the chosen columns' values, in the order given.
 double packing_value(const WdpProblem& problem, const std::vector<int>& chosen);
 
+/// The solvers' tolerances (and Clp's and CBC's) are absolute, fit for values of a unit and
+/// more: a round whose values all lie below 1 is solved with them multiplied by the power of
+/// two that brings the largest into [1, 2), which is exact in floating point. This factor, 1
+/// when the largest value is at least 1 (or none is positive).
+double unit_scale(const WdpProblem& problem);
+
+/// `problem` with every value multiplied by `scale`.
+WdpProblem scaled_values(const WdpProblem& problem, double scale);
+
+/// The answer to `problem` from an answer to `scaled_values(problem, scale)`.
+SolveResult unscaled(const WdpProblem& problem, SolveResult result, double scale);
+
 }  // namespace mrta::allocation

@@ -63,7 +63,7 @@ TEST(LpRoot, CutsCloseTheTriangleAndTheDiveFindsTheOptimum) {
   EXPECT_EQ(lp.cuts, 0);
   EXPECT_TRUE(lp.dive.empty());
 
-  LpDef cut{100000, 5, 100000, CliqueDef{}, true};
+  LpDef cut{100000, 5, 100000, CliqueDef{}, true, std::nullopt};
   const LpSolution tight = solve_lp_relaxation(pool, cut);
   ASSERT_TRUE(tight.solved);
   EXPECT_EQ(tight.cuts, 1);

@@ -175,7 +175,8 @@ TEST(GroupBound, ClosesARoundThatTheLpAndItsCutsCannot) {
   // bound from its solution closes the gap. (The exact solver sends a round of two columns an
   // agent to its LP branch and bound, lp_branch.hpp, which proves it too.)
   const ColumnPool pool = fixtures::pool_of_all(p);
-  const LpSolution lp = solve_lp_relaxation(pool, LpDef{100000, 10, 1500, CliqueDef{0.02, 100, 300}, false});
+  const LpSolution lp =
+      solve_lp_relaxation(pool, LpDef{100000, 10, 1500, CliqueDef{0.02, 100, 300}, false, std::nullopt});
   ASSERT_TRUE(lp.solved);
   EXPECT_GT(lp.bound, optimum + 1e-6);
   const GroupBound g =

@@ -125,8 +125,9 @@ TEST(LpBranch, ABudgetOrAStopLeavesAValidBound) {
       if (r.proved) {
         EXPECT_NEAR(r.value, full.value, 1e-9) << what;
       }
-      // A node is stopped only before it is solved: the budget is overrun by one node at most.
+      // A node's simplex gets only the pivots the budget has left: the work never passes it.
       EXPECT_LE(r.nodes, budget == 0 ? 0 : budget) << what;
+      EXPECT_LE(r.work, budget) << what;
     }
     const LpBranchResult stopped = lp_branch_and_bound(pool, {}, LpBranchDef{}, kLots, [] { return true; });
     EXPECT_EQ(stopped.nodes, 0);

@@ -100,7 +100,9 @@ void expect_honest_answer(const WdpProblem& p, const SolveResult& r, const Solve
   EXPECT_NEAR(value_of(p, r.chosen), r.objective, 1e-6) << what;
   EXPECT_LE(r.objective, best.objective + 1e-6) << what;
   EXPECT_GE(r.bound, best.objective - 1e-6) << what;
-  if (r.status == SolveStatus::Optimal) EXPECT_NEAR(r.objective, best.objective, 1e-6) << what;
+  if (r.status == SolveStatus::Optimal) {
+    EXPECT_NEAR(r.objective, best.objective, 1e-6) << what;
+  }
   const double gap = relative_gap(r);
   EXPECT_GE(gap, 0.0) << what;
   EXPECT_LE(gap, 1.0) << what;
@@ -207,6 +209,40 @@ TYPED_TEST(SolverContract, MatchesBruteForceOnSmallInstances) {
     ASSERT_TRUE(feasible(p, r.chosen)) << "instance " << i;
     ASSERT_NEAR(r.objective, value_of(p, r.chosen), 1e-9);
   }
+}
+
+// Values far below a unit (prices of 1e-6, or 1e-9) lie within the LP solvers' absolute
+// tolerances: the solvers must still find and prove the optimum, the one of the same round at
+// values a unit and more (the clustered round below, and 60 random ones against brute force).
+TYPED_TEST(SolverContract, TinyValuesGiveTheOptimumOfTheRoundScaledUp) {
+  Rng rng(8);
+  const WdpProblem big = clustered_problem(rng, 8, 12, 120);
+  const SolveResult reference = this->solver()->solve(big);
+  ASSERT_EQ(reference.status, SolveStatus::Optimal);
+  for (double scale : {1e-6, 1e-9, 1e-13}) {
+    WdpProblem p = big;
+    for (WdpColumn& c : p.columns) c.value *= scale;
+    const SolveResult r = this->solver()->solve(p);
+    EXPECT_EQ(r.status, SolveStatus::Optimal) << scale;
+    EXPECT_NEAR(r.objective / scale, reference.objective, 1e-6 * reference.objective) << scale;
+    EXPECT_GE(r.bound, r.objective) << scale;
+    EXPECT_EQ(relative_gap(r), 0.0) << scale;
+    EXPECT_TRUE(feasible(p, r.chosen)) << scale;
+  }
+  Rng small(5);
+  for (int i = 0; i < 60; ++i) {
+    WdpProblem p = random_problem(small, 1 + static_cast<int>(small.below(4)), 1 + static_cast<int>(small.below(8)),
+                                  static_cast<int>(small.below(6)), 4);
+    const double optimum = fixtures::brute_force_optimum(p);
+    for (WdpColumn& c : p.columns) c.value *= 1e-8;
+    const SolveResult r = this->solver()->solve(p);
+    ASSERT_EQ(r.status, SolveStatus::Optimal) << "instance " << i;
+    ASSERT_NEAR(r.objective * 1e8, optimum, 1e-6 * std::max(1.0, optimum)) << "instance " << i;
+  }
+  const SolveResult one = this->solver()->solve(WdpProblem{1, 2, {{0, {0, 1}, 1e-9}}});
+  EXPECT_EQ(one.chosen, (std::vector<int>{0}));
+  EXPECT_DOUBLE_EQ(one.objective, 1e-9);
+  EXPECT_DOUBLE_EQ(one.bound, 1e-9);
 }
 
 // With the node limit at 1 on an instance whose LP relaxation is fractional (8 agents
