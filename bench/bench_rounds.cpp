@@ -17,6 +17,7 @@
 #include "mrta/allocation/winner_solver.hpp"
 #include "mrta/app/round_program.hpp"
 #include "mrta/core/error.hpp"
+#include "mrta/io/atomic_file.hpp"
 #include "mrta/io/cats_reader.hpp"
 #include "mrta/io/round_reader.hpp"
 #include "mrta/io/text_format.hpp"
@@ -24,10 +25,14 @@
 #include <time.h>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <tuple>
@@ -55,6 +60,20 @@ std::vector<std::string> split(const std::string& text) {
   return out;
 }
 
+// The value of option `name`, the whole text a number of type T, else an error naming the option.
+template <class T>
+T number(const std::string& name, const std::string& text) {
+  T v{};
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc{} || end != text.data() + text.size() || text.empty())
+    throw std::invalid_argument(name + ": expected a number, got '" + text + "'");
+  return v;
+}
+
+constexpr const char* kUsage =
+    "usage: bench_rounds [--solvers exact,cbc] [--budget N] [--time-limit MS] [--gap G] [--repeat R] [--out FILE] "
+    "DIR...\n";
+
 Options parse(int argc, char** argv) {
   Options o;
   for (int i = 1; i < argc; ++i) {
@@ -63,22 +82,35 @@ Options parse(int argc, char** argv) {
       if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
       return argv[++i];
     };
-    if (a == "--solvers")
+    if (a == "--help" || a == "-h") {
+      std::cout << kUsage;
+      std::exit(0);
+    } else if (a == "--solvers") {
       o.solvers = split(next());
-    else if (a == "--budget")
-      o.budget = std::stoll(next());
-    else if (a == "--time-limit")
-      o.time_limit_ms = std::stod(next());
-    else if (a == "--gap")
-      o.gap = std::stod(next());
-    else if (a == "--repeat")
-      o.repeat = std::max(1, std::stoi(next()));
-    else if (a == "--out")
+      if (o.solvers.empty() || std::find(o.solvers.begin(), o.solvers.end(), "") != o.solvers.end())
+        throw std::invalid_argument("--solvers: expected names separated by commas, got an empty one");
+    } else if (a == "--budget") {
+      o.budget = number<std::int64_t>(a, next());
+      if (o.budget < 0) throw std::invalid_argument("--budget: must be >= 0, got " + std::to_string(o.budget));
+    } else if (a == "--time-limit") {
+      o.time_limit_ms = number<double>(a, next());
+      if (!(o.time_limit_ms >= 0.0 && std::isfinite(o.time_limit_ms)))
+        throw std::invalid_argument("--time-limit: must be a finite number >= 0");
+    } else if (a == "--gap") {
+      o.gap = number<double>(a, next());
+      if (!(o.gap >= 0.0 && o.gap <= 1.0)) throw std::invalid_argument("--gap: must be a number in [0, 1]");
+    } else if (a == "--repeat") {
+      o.repeat = number<int>(a, next());
+      if (o.repeat < 1) throw std::invalid_argument("--repeat: must be >= 1");
+    } else if (a == "--out") {
       o.out = next();
-    else
+    } else if (a.size() > 1 && a[0] == '-') {
+      throw std::invalid_argument("unknown option '" + a + "'\n" + kUsage);
+    } else {
       o.dirs.push_back(a);
+    }
   }
-  if (o.dirs.empty()) throw std::invalid_argument("no round folder given");
+  if (o.dirs.empty()) throw std::invalid_argument(std::string("no round folder given\n") + kUsage);
   return o;
 }
 
@@ -155,13 +187,17 @@ Row timed_solve(const std::string& solver, const mrta::allocation::SolverDef& de
 int main(int argc, char** argv) {
   try {
     const Options o = parse(argc, argv);
-    std::ofstream file;
-    if (!o.out.empty()) file.open(o.out);
-    std::ostream& csv = o.out.empty() ? std::cout : file;
+    // The table goes to a temporary beside --out, renamed over it once complete: an error or an
+    // interrupt leaves the old file (or none), never half a table.
+    std::optional<mrta::io::AtomicFile> file;
+    if (!o.out.empty()) file.emplace(o.out);
+    std::ostream& csv = file ? file->stream() : std::cout;
     csv << "workload,round,agents,tasks,bids,columns,solver,budget,ms,cpu_ms,objective,bound,gap,status,work\n";
     std::cout << "workload,solver,rounds,median_ms,p95_ms,max_ms,optimal,max_gap,over_1pct\n";
     for (const std::string& dir : o.dirs) {
-      const std::string workload = fs::path(dir).lexically_normal().filename().string();
+      fs::path folder = fs::path(dir).lexically_normal();
+      if (folder.filename().empty()) folder = folder.parent_path();  // "DIR/"
+      const std::string workload = folder.filename().string();
       std::vector<std::vector<double>> times(o.solvers.size());
       std::vector<int> optimal(o.solvers.size(), 0), over(o.solvers.size(), 0);
       std::vector<double> worst(o.solvers.size(), 0.0);
@@ -194,6 +230,7 @@ int main(int argc, char** argv) {
                   << mrta::io::format_number(worst[s]) << "," << over[s] << "\n";
       }
     }
+    if (file) file->commit();
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
