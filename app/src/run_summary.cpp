@@ -93,8 +93,11 @@ std::vector<SummaryRow> summarise_runs(const std::string& csv_text, const std::s
     g.all_finished = g.all_finished && finished;
     if (finished) g.makespans.push_back(number(f, c.makespan, path, number_of_line));
     g.completions.push_back(number(f, c.completed, path, number_of_line));
-    g.rounds += number(f, c.rounds, path, number_of_line);
-    g.ms += number(f, c.bid_ms, path, number_of_line) + number(f, c.solve_ms, path, number_of_line);
+    // bid_ms and solve_ms are the run's means per round: weighted by its rounds, so that the
+    // group's figure is a mean over all its rounds.
+    const double run_rounds = number(f, c.rounds, path, number_of_line);
+    g.rounds += run_rounds;
+    g.ms += run_rounds * (number(f, c.bid_ms, path, number_of_line) + number(f, c.solve_ms, path, number_of_line));
   }
   std::vector<SummaryRow> rows;
   for (const std::string& key : order) {

@@ -116,6 +116,16 @@ TEST(Cli, RunWritesTables) {
   fs::remove_all(out);
 }
 
+// Point agents (radius 0, a valid value) run, with collisions on too, and finish every task.
+TEST(Cli, PointAgentsRun) {
+  const fs::path out = scratch("points");
+  const Output o = run("run " + data("small.yaml") + " --runs 1 --no-render --quiet --set map.agent_radius=0" +
+                       " --set map.agent_collisions=true --out " + out.string());
+  ASSERT_EQ(o.status, 0) << o.text;
+  EXPECT_NE(slurp(out / "runs.csv").find(",12,12,"), std::string::npos);  // tasks_total, tasks_completed
+  fs::remove_all(out);
+}
+
 // Same seed: byte-identical runs.csv and rounds.csv with 1 and 2 jobs (--no-timing zeroes the
 // wall-clock columns, the only ones that may differ).
 TEST(Cli, RunIsDeterministicAcrossJobs) {

@@ -57,8 +57,11 @@ Simulation::Simulation(const ScenarioDef& def, std::uint64_t seed, SimulationPar
                                   std::to_string(i));
     }
   }
+  // A radius of 0 is a point agent; Box2D needs a disc, so its body is one of a hundredth of a
+  // map unit, which meets nothing the point would not.
+  constexpr double kPointBody = 0.01;
   physics_ = std::make_unique<physics::PhysicsWorld>(
-      *parts_.map, physics::PhysicsDef{def_.map.agent_radius, def_.map.agent_collisions});
+      *parts_.map, physics::PhysicsDef{std::max(def_.map.agent_radius, kPointBody), def_.map.agent_collisions});
   for (std::size_t i = 0; i < def_.agents.size(); ++i) {
     agents_.emplace_back(static_cast<AgentId>(i), def_.agents[i].start);
     if (def_.agents[i].budget) agents_.back().set_budget(*def_.agents[i].budget);

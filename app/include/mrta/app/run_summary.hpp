@@ -15,7 +15,8 @@ struct SummaryRow {
   std::size_t aborted = 0;              ///< runs that ended at mission.max_steps
   bool makespan = true;                 ///< the metric: makespan when every run finished every task, else completions
   double mean = 0, sd = 0, median = 0;  ///< of the metric; sd is the sample standard deviation (0 for one run)
-  double ms_per_round = 0;              ///< (sum of bid_ms + solve_ms) / (sum of rounds); 0 without rounds
+  double ms_per_round =
+      0;  ///< mean of bid_ms + solve_ms over all the group's rounds (each run weighted by its rounds); 0 without rounds
 };
 
 /// Groups the rows of runs.csv text by column `group` (in order of first appearance).
