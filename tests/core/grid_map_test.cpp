@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <random>
+
 namespace mrta {
 
 // A 3x3 map with a wall down the middle column has two free components.
@@ -77,6 +81,36 @@ TEST(Inflate, RadiusOneBlocksEightNeighbours) {
   EXPECT_TRUE(out.free({1, 3}));
   EXPECT_TRUE(out.blocked({0, 3}));
   EXPECT_EQ(out.free_count(), 25u - 9u);
+}
+
+// The map convention's rule, cell by cell: a free cell is blocked when an obstacle cell's square
+// (cells off the map included) comes strictly closer than the radius to its centre. inflate
+// computes it row by row; on random maps of every density and on radii from 0.3 to 7 the two
+// agree on every cell.
+TEST(Inflate, AgreesWithTheRuleCellByCell) {
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 60; ++trial) {
+    const int w = 1 + static_cast<int>(rng() % 40), h = 1 + static_cast<int>(rng() % 30);
+    const double density = static_cast<double>(rng() % 100) / 400.0;
+    GridMap m(w, h);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        if (static_cast<double>(rng() % 1000) / 1000.0 < density) m.set_blocked({x, y}, true);
+    for (double r : {0.3, 0.5, 0.6, 0.75, 1.0, 1.5, 2.2, 3.7, 7.0}) {
+      const GridMap out = inflate(m, r);
+      const int k = static_cast<int>(std::ceil(r + 0.5));
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+          bool blocked = m.blocked({x, y});
+          for (int dy = -k; dy <= k && !blocked; ++dy)
+            for (int dx = -k; dx <= k && !blocked; ++dx) {
+              const double gx = std::max(std::abs(dx) - 0.5, 0.0), gy = std::max(std::abs(dy) - 0.5, 0.0);
+              if ((dx != 0 || dy != 0) && gx * gx + gy * gy < r * r && m.blocked({x + dx, y + dy})) blocked = true;
+            }
+          ASSERT_EQ(out.blocked({x, y}), blocked) << "trial " << trial << " radius " << r << " cell " << x << "," << y;
+        }
+    }
+  }
 }
 
 }  // namespace mrta

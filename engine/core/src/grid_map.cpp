@@ -68,13 +68,53 @@ bool inflated_blocked(const GridMap& map, Cell c, const std::vector<Cell>& disc)
 
 }  // namespace
 
+// The same rule as inflated_blocked over every cell, in time linear in the cells times the
+// disc's height instead of its area: for each row the distance along it to the nearest
+// obstacle (off-map cells count) is computed once, and a free cell is blocked when, for some
+// row offset dy of the disc, the nearest obstacle of that row is close enough:
+// max(|dx| - 0.5, 0)^2 + max(|dy| - 0.5, 0)^2 < radius^2, the nearest |dx| being the one that
+// can meet it.
 GridMap inflate(const GridMap& map, double radius) {
   GridMap out = map;
-  const std::vector<Cell> disc = inflation_disc(radius);
-  if (disc.empty()) return out;
-  for (int y = 0; y < map.height(); ++y)
-    for (int x = 0; x < map.width(); ++x)
-      if (map.free({x, y}) && inflated_blocked(map, {x, y}, disc)) out.set_blocked({x, y}, true);
+  if (inflation_disc(radius).empty()) return out;
+  const int w = map.width(), h = map.height();
+  const int k = static_cast<int>(std::ceil(radius + 0.5));
+  // near[y * w + x]: |dx| to the nearest obstacle in row y, the cells past either end included.
+  std::vector<int> near(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+  for (int y = 0; y < h; ++y) {
+    int* row = near.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
+    int last = -1;  // the cell left of the map
+    for (int x = 0; x < w; ++x) {
+      if (map.blocked({x, y})) last = x;
+      row[x] = x - last;
+    }
+    last = w;  // the cell right of the map
+    for (int x = w - 1; x >= 0; --x) {
+      if (map.blocked({x, y})) last = x;
+      row[x] = std::min(row[x], last - x);
+    }
+  }
+  const double r2 = radius * radius;
+  auto gap2 = [](int d) {
+    const double g = std::max(std::abs(d) - 0.5, 0.0);
+    return g * g;
+  };
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      if (!map.free({x, y})) continue;
+      for (int dy = -k; dy <= k; ++dy) {
+        const int yy = y + dy;
+        // A row off the map is all obstacle: its nearest cell is straight above or below.
+        const int dx =
+            yy < 0 || yy >= h
+                ? 0
+                : near[static_cast<std::size_t>(yy) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)];
+        if ((dx != 0 || dy != 0) && gap2(dx) + gap2(dy) < r2) {
+          out.set_blocked({x, y}, true);
+          break;
+        }
+      }
+    }
   return out;
 }
 
