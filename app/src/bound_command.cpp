@@ -126,13 +126,13 @@ void write_bound_csv(const std::string& path, const std::vector<std::optional<Bo
 int bound_command(const BoundArgs& a) {
   const int jobs = resolve_jobs(a.jobs);
   check_budget(a);
-  io::Scenario s = io::load_scenario(a.scenario, a.sets);
+  io::Scenario s = io::load_scenario(a.scenario, a.sets, interrupt_token());
   refuse_arrivals(a.scenario, s.def);
   if (a.seed >= 0) s.def.seed = static_cast<std::uint64_t>(a.seed);
   const int runs = a.runs > 0 ? a.runs : s.def.runs;
   const std::string out = a.out.empty() ? (fs::path("out") / s.def.name).string() : a.out;
   io::make_dirs(out);
-  const SharedMaps maps = share_maps(s);
+  const SharedMaps maps = share_maps(s, interrupt_token());
   std::vector<std::optional<BoundRow>> rows(static_cast<std::size_t>(runs));
   run_work_pool(
       rows.size(), jobs, interrupt_token(),

@@ -3,6 +3,7 @@
 #include "mrta/allocation/methods.hpp"
 
 #include "mrta/app/core_split.hpp"
+#include "mrta/app/interrupt.hpp"
 #include "mrta/app/output_folder.hpp"
 #include "mrta/app/peak_memory.hpp"
 #include "mrta/app/run_resume.hpp"
@@ -44,7 +45,7 @@ void check_point(const GridMap& map, const GridMap& inflated, double radius, con
 }
 
 io::Scenario load(const std::string& path, const std::vector<std::string>& sets) {
-  return io::load_scenario(path, sets);
+  return io::load_scenario(path, sets, interrupt_token());
 }
 
 }  // namespace

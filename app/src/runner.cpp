@@ -148,7 +148,7 @@ void write_tables(const ScenarioDef& def, const RunRequest& req, const std::vect
 
 RunReport run_scenario(const io::Scenario& scenario, const RunRequest& req, const KeptRuns& kept) {
   io::make_dirs(req.out);
-  const SharedMaps maps = share_maps(scenario);
+  const SharedMaps maps = share_maps(scenario, interrupt_token());
   RunReport report;
   report.outputs.resize(static_cast<std::size_t>(req.runs));
   std::vector<int> todo;

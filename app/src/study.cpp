@@ -36,7 +36,7 @@ std::vector<LoadedCell> load_cells(const StudyDef& study) {
   cells.reserve(study.cells.size());
   for (const StudyCell& c : study.cells) {
     try {
-      io::Scenario s = io::load_scenario(c.scenario, c.sets);
+      io::Scenario s = io::load_scenario(c.scenario, c.sets, interrupt_token());
       const int runs = c.runs > 0 ? c.runs : s.def.runs;
       cells.push_back({&c, std::move(s), runs});
     } catch (const InputError& e) {
@@ -152,7 +152,7 @@ Workload make_workload(const std::string& out, const std::vector<LoadedCell>& ce
   w.rounds_path = (fs::path(out) / "rounds.csv").string();
   w.tasks_path = (fs::path(out) / "tasks.csv").string();
   for (std::size_t c = 0; c < cells.size(); ++c) {
-    w.maps.push_back(share_maps(cells[c].scenario));
+    w.maps.push_back(share_maps(cells[c].scenario, interrupt_token()));
     w.requests.push_back(cell_request(out, cells[c], a));
     for (int run = 0; run < cells[c].runs; ++run, ++w.total) {
       if (static_cast<int>(w.total % static_cast<std::size_t>(shard.count)) != shard.index) continue;

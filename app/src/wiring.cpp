@@ -7,15 +7,15 @@
 
 namespace mrta::app {
 
-SharedMaps share_maps(const GridMap& map, double agent_radius) {
+SharedMaps share_maps(const GridMap& map, double agent_radius, StopToken stop) {
   SharedMaps m;
   m.map = std::make_shared<const GridMap>(map);
-  m.inflated = std::make_shared<const GridMap>(inflate(map, agent_radius));
+  m.inflated = std::make_shared<const GridMap>(inflate(map, agent_radius, stop));
   return m;
 }
 
-SharedMaps share_maps(const io::Scenario& scenario) {
-  SharedMaps m = share_maps(scenario.map, scenario.def.map.agent_radius);
+SharedMaps share_maps(const io::Scenario& scenario, StopToken stop) {
+  SharedMaps m = share_maps(scenario.map, scenario.def.map.agent_radius, stop);
   m.changes = scenario.map_changes;
   return m;
 }

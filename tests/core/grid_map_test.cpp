@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <random>
 
@@ -111,6 +112,15 @@ TEST(Inflate, AgreesWithTheRuleCellByCell) {
         }
     }
   }
+}
+
+// Inflating a large map takes seconds: a stop request ends it.
+TEST(Inflate, AStopRequestEndsIt) {
+  const GridMap m(200, 200);
+  const std::atomic<bool> stop{true};
+  EXPECT_THROW(inflate(m, 3.0, StopToken(&stop)), Interrupted);
+  const std::atomic<bool> go{false};
+  EXPECT_EQ(inflate(m, 3.0, StopToken(&go)).free_count(), inflate(m, 3.0).free_count());
 }
 
 }  // namespace mrta

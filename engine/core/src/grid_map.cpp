@@ -74,7 +74,7 @@ bool inflated_blocked(const GridMap& map, Cell c, const std::vector<Cell>& disc)
 // row offset dy of the disc, the nearest obstacle of that row is close enough:
 // max(|dx| - 0.5, 0)^2 + max(|dy| - 0.5, 0)^2 < radius^2, the nearest |dx| being the one that
 // can meet it.
-GridMap inflate(const GridMap& map, double radius) {
+GridMap inflate(const GridMap& map, double radius, StopToken stop) {
   GridMap out = map;
   if (inflation_disc(radius).empty()) return out;
   const int w = map.width(), h = map.height();
@@ -99,7 +99,8 @@ GridMap inflate(const GridMap& map, double radius) {
     const double g = std::max(std::abs(d) - 0.5, 0.0);
     return g * g;
   };
-  for (int y = 0; y < h; ++y)
+  for (int y = 0; y < h; ++y) {
+    if ((y & 63) == 0) stop.throw_if_requested();  // a large map at a large radius takes seconds
     for (int x = 0; x < w; ++x) {
       if (!map.free({x, y})) continue;
       for (int dy = -k; dy <= k; ++dy) {
@@ -115,6 +116,7 @@ GridMap inflate(const GridMap& map, double radius) {
         }
       }
     }
+  }
   return out;
 }
 

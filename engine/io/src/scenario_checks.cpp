@@ -61,9 +61,9 @@ std::string radius_cause(const GridMap& map, const ScenarioDef& def, const Vec2&
 
 }  // namespace
 
-GridMap check_against_map(const Reporter& rep, const ScenarioDef& def, const ScenarioNodes& nodes) {
+GridMap check_against_map(const Reporter& rep, const ScenarioDef& def, const ScenarioNodes& nodes, StopToken stop) {
   GridMap map = load_map(rep, def, nodes);
-  const GridMap inflated = inflate(map, def.map.agent_radius);
+  const GridMap inflated = inflate(map, def.map.agent_radius, stop);
   const double r = def.map.agent_radius;
   for (std::size_t i = 0; i < def.agents.size(); ++i)
     check_position(rep, nodes.agents[i], "agents[" + std::to_string(i) + "] start", def.agents[i].start, map, inflated,

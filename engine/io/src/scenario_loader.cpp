@@ -13,7 +13,8 @@ namespace {
 // Scenario files are a few kilobytes; refusing huge ones keeps the parser's memory bounded.
 constexpr DocumentKind kScenarioFile{"scenario", 16u << 20};
 
-Scenario convert(YAML::Node root, const std::string& source, const std::vector<std::string>& overrides) {
+Scenario convert(YAML::Node root, const std::string& source, const std::vector<std::string>& overrides,
+                 StopToken stop) {
   Reporter rep(source);
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap()) rep.fail(root, "a scenario must be a map of keys (name: ..., map: ...), got " + describe(root));
@@ -22,7 +23,7 @@ Scenario convert(YAML::Node root, const std::string& source, const std::vector<s
   ScenarioNodes nodes;
   Scenario s;
   s.def = read_scenario_def(rep, root, source, nodes);
-  s.map = check_against_map(rep, s.def, nodes);
+  s.map = check_against_map(rep, s.def, nodes, stop);
   s.map_changes = check_map_events(rep, s.def, nodes, s.map);
   return s;
 }
@@ -30,9 +31,9 @@ Scenario convert(YAML::Node root, const std::string& source, const std::vector<s
 }  // namespace
 
 Scenario load_scenario_text(const std::string& text, const std::string& source,
-                            const std::vector<std::string>& overrides) {
+                            const std::vector<std::string>& overrides, StopToken stop) {
   try {
-    return convert(parse_document(text, source, kScenarioFile), source, overrides);
+    return convert(parse_document(text, source, kScenarioFile), source, overrides, stop);
   } catch (const YAML::Exception& e) {
     // A safety net: every expected case is reported by the readers with a clearer message.
     if (e.mark.is_null()) throw InputError(source, e.msg);
@@ -40,8 +41,8 @@ Scenario load_scenario_text(const std::string& text, const std::string& source,
   }
 }
 
-Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
-  return load_scenario_text(read_document(path, kScenarioFile), path, overrides);
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides, StopToken stop) {
+  return load_scenario_text(read_document(path, kScenarioFile), path, overrides, stop);
 }
 
 }  // namespace mrta::io

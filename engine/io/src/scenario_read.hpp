@@ -39,6 +39,6 @@ ScenarioDef read_scenario_def(const Reporter& rep, const YAML::Node& root, const
 /// Loads the map and checks the scenario against it: free cells exist, starts and explicit
 /// tasks lie on free cells of the map inflated by map.agent_radius, and explicit tasks are
 /// reachable from an agent (unless tasks.allow_unreachable). Returns the map (not inflated).
-GridMap check_against_map(const Reporter& rep, const ScenarioDef& def, const ScenarioNodes& nodes);
+GridMap check_against_map(const Reporter& rep, const ScenarioDef& def, const ScenarioNodes& nodes, StopToken stop = {});
 
 }  // namespace mrta::io

@@ -22,9 +22,9 @@ struct SharedMaps {
 };
 
 /// An obstacle map and its inflation by `agent_radius`, map units.
-SharedMaps share_maps(const GridMap& map, double agent_radius);
+SharedMaps share_maps(const GridMap& map, double agent_radius, StopToken stop = {});
 /// The maps of a loaded scenario (the obstacle map and its inflation by the agent radius).
-SharedMaps share_maps(const io::Scenario& scenario);
+SharedMaps share_maps(const io::Scenario& scenario, StopToken stop = {});
 
 /// A Simulation of one run: the configured allocation method (its onboard half per agent with
 /// its own private cost model, and its coordinator side) and the engine's path planner, the

@@ -1,6 +1,7 @@
 #pragma once
 // An occupancy grid: plain data, no loading (engine/io loads PNGs into it).
 #include "mrta/core/geometry.hpp"
+#include "mrta/core/stop_token.hpp"
 
 #include <cstdint>
 #include <string>
@@ -57,7 +58,7 @@ namespace mrta {
 /// count as obstacles), so a body standing at any free centre touches no rock. radius < 0.5
 /// changes nothing; radius 0.8 also blocks the diagonal neighbours (corner at 0.707); radius 1
 /// closes 1-cell gaps.
-GridMap inflate(const GridMap& map, double radius);
+GridMap inflate(const GridMap& map, double radius, StopToken stop = {});
 
 /// Brings `inflated`, the inflation of an earlier obstacle map by `radius`, up to date with
 /// `map` after the obstacle cells `changed` flipped; only cells within reach of a change are

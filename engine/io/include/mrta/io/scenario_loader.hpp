@@ -22,11 +22,13 @@ struct Scenario {
 /// Throws mrta::InputError "FILE:LINE:COL: what is wrong" for: YAML syntax, unknown keys
 /// (with a did-you-mean), wrong types, out-of-range values, a missing or bad map, a start or an
 /// explicit task off the map, in an obstacle or unreachable from every agent.
-Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});
+/// A request on `stop` ends the load (its longest step, inflating a large map) with
+/// mrta::Interrupted.
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {}, StopToken stop = {});
 
 /// The same from text; `source` names it in messages and anchors relative map paths.
 Scenario load_scenario_text(const std::string& text, const std::string& source,
-                            const std::vector<std::string>& overrides = {});
+                            const std::vector<std::string>& overrides = {}, StopToken stop = {});
 
 /// True for a common key of `auction:` (a key path such as "auction.reward" that AuctionDef
 /// holds in a typed field); every other registered parameter is a plug-in's own, kept in
