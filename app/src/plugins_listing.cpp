@@ -62,6 +62,16 @@ void list_text(std::ostream& out, const Registry<Factory>& r, const std::string&
   }
 }
 
+// Text for a Markdown table cell: a `|` in it (an enum's choices) would end the cell.
+std::string md_cell(const std::string& text) {
+  std::string out;
+  for (char ch : text) {
+    if (ch == '|') out += '\\';
+    out += ch;
+  }
+  return out;
+}
+
 // The entries' table, then (for a non-empty `noun`) their parameters' and columns' tables,
 // each only when some entry has one.
 template <class Factory>
@@ -69,22 +79,22 @@ void list_markdown(std::ostream& out, const Registry<Factory>& r, const std::str
                    const std::string& fallback = {}) {
   out << "| " << title << " | what it is |\n|---|---|\n";
   for (const auto& e : r.entries())
-    out << "| `" << e.name << "` | " << e.description << role(r, e.name, fallback) << " |\n";
+    out << "| `" << e.name << "` | " << md_cell(e.description) << role(r, e.name, fallback) << " |\n";
   if (noun.empty()) return;
   const auto any = [&](auto has) { return std::any_of(r.entries().begin(), r.entries().end(), has); };
   if (any([](const auto& e) { return !e.params.empty(); })) {
     out << "\n| " << noun << " | key | type | default | range | meaning |\n|---|---|---|---|---|---|\n";
     for (const auto& e : r.entries())
       for (const ParamSpec& p : e.params)
-        out << "| `" << e.name << "` | `" << p.key << "` | " << type_name(p) << " | `" << p.fallback << "` | "
-            << range(p) << " | " << p.doc << " |\n";
+        out << "| `" << e.name << "` | `" << p.key << "` | " << md_cell(type_name(p)) << " | `" << p.fallback << "` | "
+            << md_cell(range(p)) << " | " << md_cell(p.doc) << " |\n";
   }
   if (!any([](const auto& e) { return !e.columns.empty(); })) return;
   out << "\n| " << noun << " | rounds.csv column | per | meaning |\n|---|---|---|---|\n";
   for (const auto& e : r.entries())
     for (const ColumnSpec& c : e.columns)
       out << "| `" << e.name << "` | `" << c.name << "` | " << (c.scope == FigureScope::Round ? "round" : "agent")
-          << " | " << c.doc << " |\n";
+          << " | " << md_cell(c.doc) << " |\n";
 }
 
 }  // namespace

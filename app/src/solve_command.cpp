@@ -64,7 +64,9 @@ int solve_command(const SolveArgs& args, std::ostream& out) {
   if (allocation::solvers().find(name) == nullptr)
     throw InputError("--solver",
                      "unknown winner solver '" + name + "' (registered: " + allocation::solvers().joined_names() + ")");
-  if (args.budget < 0) throw InputError("--budget", "must be >= 0, got " + std::to_string(args.budget));
+  if (args.budget < 0 || args.budget > kMaxSolveBudget)
+    throw InputError("--budget",
+                     "must be in 0..1000000000000 (as auction.solve_budget), got " + std::to_string(args.budget));
   if (!(args.time_limit_ms >= 0.0) || !std::isfinite(args.time_limit_ms))
     throw InputError("--time-limit", "must be a finite number >= 0, got " + io::format_number(args.time_limit_ms));
   if (!(args.gap >= 0.0 && args.gap <= 1.0))

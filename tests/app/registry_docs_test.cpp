@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <sstream>
 #include <string>
 
 namespace mrta {
@@ -21,6 +22,26 @@ TEST(RegistryDocs, ScenariosDocHoldsTheGeneratedTables) {
   ASSERT_NE(e, std::string::npos);
   EXPECT_EQ(doc.substr(b + begin.size(), e - b - begin.size()), app::plugins_listing(true))
       << "regenerate the section with: mrtasim methods --markdown";
+}
+
+// Every row of the generated tables has as many cells as its header: a `|` inside a cell (an
+// enum's choices) is escaped.
+TEST(RegistryDocs, GeneratedRowsHaveTheirHeadersCells) {
+  std::istringstream in(app::plugins_listing(true));
+  const auto cells = [](const std::string& line) {
+    int n = 0;
+    for (std::size_t i = 0; i < line.size(); ++i) n += line[i] == '|' && (i == 0 || line[i - 1] != '\\') ? 1 : 0;
+    return n;
+  };
+  int header = -1;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] != '|') {
+      header = -1;
+      continue;
+    }
+    if (header < 0) header = cells(line);
+    EXPECT_EQ(cells(line), header) << line;
+  }
 }
 
 TEST(RegistryDocs, MethodsCommandListsEveryEntry) {

@@ -171,6 +171,11 @@ TEST(SolveCommand, MalformedInputExitsTwoNamingThePlace) {
     EXPECT_EQ(bad_limit.status, 2) << limit << ": " << bad_limit.text;
     EXPECT_NE(bad_limit.text.find("--time-limit"), std::string::npos) << bad_limit.text;
   }
+  for (const char* budget : {"-1", "2000000000000"}) {  // the scenario key's range, 0..1e12
+    const Output bad_budget = run("solve " + file + " --budget " + budget);
+    EXPECT_EQ(bad_budget.status, 2) << budget << ": " << bad_budget.text;
+    EXPECT_NE(bad_budget.text.find("--budget: must be in 0..1000000000000"), std::string::npos) << bad_budget.text;
+  }
   for (const char* gap : {"-0.1", "1.5", "nan"}) {
     const Output bad_gap = run("solve " + file + " --gap " + gap);
     EXPECT_EQ(bad_gap.status, 2) << gap << ": " << bad_gap.text;
