@@ -202,9 +202,18 @@ void add_bound(CLI::App& app, Commands& commands) {
   c->add_flag("--no-timing", a.no_timing, "Write 0 in the seconds column (byte-identical outputs)");
 }
 
+// A command's answer on stdout that did not reach its file or pipe (a full disk, a closed
+// descriptor) is a failure, not a silent success: the stream is flushed and checked.
+int checked_output(int status) {
+  std::cout.flush();
+  if (std::cout.good()) return status;
+  std::cerr << "error: cannot write to standard output\n";
+  return status == kExitOk ? kExitFailure : status;
+}
+
 int run_guarded(const std::function<int()>& command) {
   try {
-    return command();
+    return checked_output(command());
   } catch (const mrta::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;

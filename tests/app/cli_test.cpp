@@ -233,6 +233,20 @@ TEST(Cli, UnwritableOutputFolder) {
   EXPECT_NE(o.text.find("/proc/mrtasim-cannot-write"), std::string::npos) << o.text;
 }
 
+// An answer that cannot be written (stdout on a full device) fails with a message on stderr
+// instead of exiting 0; a bad input keeps its own status.
+TEST(Cli, UnwritableStandardOutputFails) {
+  for (const std::string& args :
+       std::vector<std::string>{"methods", "plan " + data("rooms.png") + " 2.5 3.5 12.5 3.5"}) {
+    const Output o = mrta::testing::run_redirected(args, "2>&1 >/dev/full");
+    EXPECT_EQ(o.status, 1) << args << ": " << o.text;
+    EXPECT_EQ(o.text, "error: cannot write to standard output\n") << args;
+  }
+  const Output bad = mrta::testing::run_redirected("plan " + data("missing.png") + " 1 1 2 2", "2>&1 >/dev/full");
+  EXPECT_EQ(bad.status, 2) << bad.text;
+  EXPECT_EQ(run("methods").status, 0);
+}
+
 // SIGINT or SIGTERM during a long run: exit 130 / 143, and runs.csv holds the header and
 // only complete rows of runs that finished (fewer than asked for); no temporary file is left.
 TEST(Cli, InterruptKeepsFinishedRuns) {
