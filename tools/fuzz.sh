@@ -2,7 +2,7 @@
 # Builds the libFuzzer targets (clang, -fsanitize=fuzzer,address,undefined) in build-fuzz and
 # runs each for a bounded time on a scratch copy of the committed seed corpus.
 # Usage: bash tools/fuzz.sh [seconds-per-target, default 60] [target ...]
-#   targets: fuzz_scenario fuzz_map_png fuzz_study fuzz_round (default all); extra libFuzzer flags via MRTA_FUZZ_ARGS
+#   targets: fuzz_scenario fuzz_map_png fuzz_map_movingai fuzz_study fuzz_round (default all); extra libFuzzer flags via MRTA_FUZZ_ARGS
 # Exits non-zero when a target crashes, printing the input that did it (kept under
 # build-fuzz/run/crashes/; replay with: build-fuzz/tests/fuzz/TARGET FILE).
 set -euo pipefail
@@ -10,7 +10,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds="${1:-60}"
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(fuzz_scenario fuzz_map_png fuzz_study fuzz_round)
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_scenario fuzz_map_png fuzz_map_movingai fuzz_study fuzz_round)
 build="$here/build-fuzz"
 jobs="$(nproc 2>/dev/null || echo 2)"
 

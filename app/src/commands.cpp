@@ -53,7 +53,7 @@ io::Scenario load(const std::string& path, const std::vector<std::string>& sets)
 int plan_command(const PlanArgs& a) {
   if (!std::isfinite(a.radius) || a.radius < 0 || a.radius > 32)
     throw InputError("--radius", "must be a number in [0, 32], got " + io::format_number(a.radius));
-  const GridMap raw = io::load_map_png(a.map);
+  const GridMap raw = io::load_map(a.map);
   const auto map = std::make_shared<const GridMap>(inflate(raw, a.radius));
   check_point(raw, *map, a.radius, "start", a.x0, a.y0);
   check_point(raw, *map, a.radius, "goal", a.x1, a.y1);
@@ -313,7 +313,7 @@ int maps_command(const MapsArgs& a) {
   if (scale < 1 || scale > 16) throw InputError("--scale", "must be in 1..16, got " + std::to_string(scale));
   io::make_dirs(out);
   for (const std::string& path : a.maps) {
-    const GridMap map = io::load_map_png(path);
+    const GridMap map = io::load_map(path);
     render::Renderer renderer(map.width(), map.height(), render::RenderStyle{scale, false});
     WorldSnapshot snap;
     snap.map = &map;

@@ -74,7 +74,7 @@ void add_plan(CLI::App& app, Commands& commands) {
   CLI::App* c = nullptr;
   auto& a =
       declare<PlanArgs>(app, commands, "plan", "Exact grid path cost between two points of a map", c, plan_command);
-  c->add_option("map", a.map, "Map PNG")->required();
+  c->add_option("map", a.map, "Map image (PNG, or a Moving AI .map)")->required();
   c->add_option("x0", a.x0, "Start x (px)")->required()->check(finite_number());
   c->add_option("y0", a.y0, "Start y (px)")->required()->check(finite_number());
   c->add_option("x1", a.x1, "Goal x (px)")->required()->check(finite_number());
@@ -160,7 +160,7 @@ void add_methods(CLI::App& app, Commands& commands) {
 void add_maps(CLI::App& app, Commands& commands) {
   CLI::App* c = nullptr;
   auto& a = declare<MapsArgs>(app, commands, "maps", "Write maps as figure images", c, maps_command);
-  c->add_option("maps", a.maps, "Map PNGs")->required();
+  c->add_option("maps", a.maps, "Map images (PNG, or Moving AI .map)")->required();
   c->add_option("--out", a.out, "Output folder")->capture_default_str();
   c->add_option("--scale", a.scale, "Pixels per map pixel")->capture_default_str()->check(integer_in(1, 16));
 }

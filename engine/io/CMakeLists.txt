@@ -1,6 +1,7 @@
 add_library(mrta_io
   src/png_codec.cpp
   src/map_loader.cpp
+  src/movingai_map.cpp
   src/scenario_loader.cpp
   src/scenario_read.cpp
   src/scenario_checks.cpp

@@ -14,5 +14,6 @@ endfunction()
 
 mrta_add_fuzzer(fuzz_scenario)
 mrta_add_fuzzer(fuzz_map_png)
+mrta_add_fuzzer(fuzz_map_movingai)
 mrta_add_fuzzer(fuzz_study)
 mrta_add_fuzzer(fuzz_round)

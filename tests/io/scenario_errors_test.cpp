@@ -309,7 +309,7 @@ std::vector<ErrorCase> error_cases() {
        {},
        "1:6",
        "missing required key 'map.image'"},
-      {"empty image", "map: {image: \"\"}\nagents: [[1.5, 1.5]]\n", {}, "1:14", "map.image must name a PNG file"},
+      {"empty image", "map: {image: \"\"}\nagents: [[1.5, 1.5]]\n", {}, "1:14", "map.image must name a map file"},
       {"missing map file",
        "map: {image: nope.png}\nagents: [[1.5, 1.5]]\n",
        {},

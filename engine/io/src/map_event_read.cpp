@@ -34,7 +34,8 @@ std::string change_key(const Reporter& rep, const YAML::Node& event, const std::
       rep.fail(kv.first, what + " gives both " + found + " and " + key + "; one event makes one change");
     found = key;
   }
-  if (found.empty()) rep.fail(event, what + " needs one of image: FILE.png, block: [x0, y0, x1, y1] or clear: [...]");
+  if (found.empty())
+    rep.fail(event, what + " needs one of image: FILE.png (or FILE.map), block: [x0, y0, x1, y1] or clear: [...]");
   if (!event["at"].IsDefined()) rep.fail(event, "missing required key '" + what + ".at' (the step of the change)");
   return found;
 }
@@ -50,7 +51,8 @@ MapEventDef read_event(const Reporter& rep, const YAML::Node& event, const std::
   if (key == "image") {
     e.kind = MapEventDef::Kind::Image;
     const std::string image = read_string(rep, value, what + ".image");
-    if (image.empty()) rep.fail(value, what + ".image must name a PNG file, got an empty string");
+    if (image.empty())
+      rep.fail(value, what + ".image must name a map file (a PNG image or a Moving AI .map), got an empty string");
     std::filesystem::path path(image);
     if (path.is_relative()) path = std::filesystem::path(source).parent_path() / path;
     e.image = path.lexically_normal().string();
@@ -89,7 +91,7 @@ GridMap load_event_image(const Reporter& rep, const YAML::Node& at, const std::s
                          const GridMap& map) {
   GridMap image;
   try {
-    image = load_map_png(e.image);
+    image = load_map(e.image);
   } catch (const InputError& err) {
     rep.fail(at, "cannot load " + what + ".image: " + err.what());
   }

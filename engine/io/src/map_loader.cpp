@@ -1,9 +1,12 @@
 #include "mrta/io/map_loader.hpp"
 
 #include "mrta/core/error.hpp"
+#include "mrta/io/movingai_map.hpp"
 #include "mrta/io/png_codec.hpp"
 
+#include <cctype>
 #include <cstdint>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,7 +21,20 @@ bool dark(const std::uint8_t* px, int channels) {
   return 299 * px[0] + 587 * px[1] + 114 * px[2] < 128000;
 }
 
+// True when the file name ends in ".map", in any case ("arena.map", "ARENA.MAP", ".map").
+bool names_movingai_map(const std::string& path) {
+  const std::string name = std::filesystem::path(path).filename().string();
+  if (name.size() < 4) return false;
+  std::string end = name.substr(name.size() - 4);
+  for (char& c : end) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return end == ".map";
+}
+
 }  // namespace
+
+GridMap load_map(const std::string& path) {
+  return names_movingai_map(path) ? load_map_movingai(path) : load_map_png(path);
+}
 
 GridMap load_map_png(const std::string& path) {
   // The map is allocated once its first row has decoded: a header alone allocates nothing.

@@ -18,14 +18,15 @@ std::string point_text(const Vec2& p) {
   return s;
 }
 
-GridMap load_map(const Reporter& rep, const ScenarioDef& def, const ScenarioNodes& nodes) {
+GridMap load_scenario_map(const Reporter& rep, const ScenarioDef& def, const ScenarioNodes& nodes) {
   GridMap map;
   try {
-    map = load_map_png(def.map.image);
+    map = load_map(def.map.image);
   } catch (const InputError& e) {
     rep.fail(nodes.image, std::string("cannot load map: ") + e.what());
   }
-  if (map.free_count() == 0) rep.fail(nodes.image, "map " + def.map.image + " has no free cell (every pixel is dark)");
+  if (map.free_count() == 0)
+    rep.fail(nodes.image, "map " + def.map.image + " has no free cell (every cell is an obstacle)");
   return map;
 }
 
@@ -62,7 +63,7 @@ std::string radius_cause(const GridMap& map, const ScenarioDef& def, const Vec2&
 }  // namespace
 
 GridMap check_against_map(const Reporter& rep, const ScenarioDef& def, const ScenarioNodes& nodes, StopToken stop) {
-  GridMap map = load_map(rep, def, nodes);
+  GridMap map = load_scenario_map(rep, def, nodes);
   const GridMap inflated = inflate(map, def.map.agent_radius, stop);
   const double r = def.map.agent_radius;
   for (std::size_t i = 0; i < def.agents.size(); ++i)

@@ -79,12 +79,15 @@ void read_top(const Section& top, const std::string& source, ScenarioDef& def) {
 }
 
 void read_map(const Section& top, const std::string& source, ScenarioDef& def, ScenarioNodes& nodes) {
-  const YAML::Node node = required(top, "map", " (map: {image: FILE.png})");
+  const YAML::Node node = required(top, "map", " (map: {image: FILE.png} or {image: FILE.map})");
   if (!node.IsMap()) top.reporter().fail(node, "map must be a map of keys, got " + describe(node));
   const Section m(top.reporter(), node, "map");
-  nodes.image.reset(required(m, "image", " (the PNG file, relative to the scenario file)"));
+  nodes.image.reset(
+      required(m, "image", " (the map file, a PNG image or a Moving AI .map, relative to the scenario file)"));
   const std::string image = read_string(m.reporter(), nodes.image, "map.image");
-  if (image.empty()) m.reporter().fail(nodes.image, "map.image must name a PNG file, got an empty string");
+  if (image.empty())
+    m.reporter().fail(nodes.image,
+                      "map.image must name a map file (a PNG image or a Moving AI .map), got an empty string");
   std::filesystem::path path(image);
   if (path.is_relative()) path = std::filesystem::path(source).parent_path() / path;
   def.map.image = path.lexically_normal().string();

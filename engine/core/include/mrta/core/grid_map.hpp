@@ -1,5 +1,5 @@
 #pragma once
-// An occupancy grid: plain data, no loading (engine/io loads PNGs into it).
+// An occupancy grid: plain data, no loading (engine/io loads PNG and Moving AI maps into it).
 #include "mrta/core/geometry.hpp"
 #include "mrta/core/stop_token.hpp"
 

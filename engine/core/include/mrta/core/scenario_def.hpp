@@ -16,14 +16,14 @@ struct MapEventDef {
   enum class Kind { Image, Block, Clear };
   std::int64_t at = 0;      ///< step of the change, before the end of the mission
   Kind kind = Kind::Block;  ///< a whole new map, or a rectangle of cells turned rock / free
-  std::string image;        ///< Image: the PNG (same size), resolved against the scenario file
+  std::string image;        ///< Image: the map file (same size), resolved against the scenario file
   int x0 = 0, y0 = 0;       ///< Block / Clear: first corner cell, included
   int x1 = 0, y1 = 0;       ///< Block / Clear: opposite corner cell, included
 };
 
 /// `map:` the occupancy image and the agents' body.
 struct MapDef {
-  std::string image;                ///< path to the PNG, resolved against the scenario file
+  std::string image;                ///< the map file (PNG or Moving AI .map), resolved against the scenario file
   double agent_radius = 0.4;        ///< agent body radius, map units (px); inflates obstacles
   bool agent_collisions = false;    ///< agent-agent contacts (the paper: point masses, off)
   std::vector<MapEventDef> events;  ///< changes of the map during the mission, any order
