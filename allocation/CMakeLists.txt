@@ -25,9 +25,11 @@ add_library(mrta_allocation
   src/bid_limits.cpp
   src/nearest_bidder.cpp
   src/candidate_tree.cpp
+  src/neighbour_table.cpp
   src/cost_neighbours.cpp
   src/refinement.cpp
   src/segment_cache.cpp
+  src/segment_slots.cpp
   src/selective_bidder.cpp
   # sequential single-item auctions
   src/ssi_agent.cpp

@@ -1,4 +1,4 @@
-// Bidding cost per agent per round: 50 open tasks, the paper's widths,
+// Bidding cost per agent per round: 50 open tasks (500 and 10 000 in BM_SelectiveManyTasks), the paper's widths,
 // depth 9, K_b = 1500, "field" travel costs, timed after the first round has built the
 // one-off distance fields. Also the reactive baseline, and D_T = 6 with the Euclidean and
 // the coupled tree. One benchmark argument per map.
@@ -44,7 +44,7 @@ struct World {
   AgentState agent;
 };
 
-World make_world(int index) {
+World make_world(int index, int tasks = 50) {
   const std::string file = std::string(MRTA_SOURCE_DIR) + "/assets/maps/map_" + char('a' + index) + ".png";
   World w;
   const bool asset = std::filesystem::exists(file);
@@ -59,7 +59,7 @@ World make_world(int index) {
   for (std::size_t i = 0; i < labels.size(); ++i)
     if (labels[i] == largest) w.component.push_back(w.map->cell(i));
   Rng rng(2024 + std::uint64_t(index));
-  for (TaskId id = 0; id < 50; ++id) {
+  for (TaskId id = 0; id < tasks; ++id) {
     const Cell c = w.component[rng.below(w.component.size())];
     w.announcement.tasks.push_back(TaskInfo{id, c, centre_of(c)});
   }
@@ -127,6 +127,32 @@ void run_rounds(benchmark::State& state, bool selective, int depth = 0, const ch
   state.counters["warm_ms"] = warm.stats.tree_ms + warm.stats.refine_ms;
 }
 
+// Many open tasks on map A (range: the task count): each round announces one task fewer than
+// the last, alternately, so that the tree and its nearest-task lists are built afresh, as
+// after a task is done. Timed after a first round has built the fields it needs.
+void BM_SelectiveManyTasks(benchmark::State& state) {
+  static std::map<int, World> worlds;
+  const int count = int(state.range(0));
+  if (!worlds.count(count)) worlds.emplace(count, make_world(0, count));
+  const World& w = worlds.at(count);
+  Announcement fewer = w.announcement;
+  fewer.tasks.erase(fewer.tasks.begin() + 7);
+  app::SteadyClock clock;
+  AuctionDef def;
+  allocation::SelectiveBidder bidder(def, planning::make_travel_cost("field", w.map), &clock);
+  bidder.bid(w.announcement, w.agent);
+  std::size_t step = 0;
+  double tree_ms = 0.0;
+  for (auto _ : state) {
+    const BidSet out = bidder.bid(step % 2 ? fewer : w.announcement, moved(w, step));
+    ++step;
+    benchmark::DoNotOptimize(out.bids.data());
+    tree_ms += out.stats.tree_ms;
+  }
+  state.counters["tree_ms"] = tree_ms / double(std::max<std::size_t>(step, 1));
+  state.SetLabel(std::to_string(count) + " tasks, " + w.name);
+}
+
 void BM_SelectiveRound(benchmark::State& state) { run_rounds(state, true); }
 void BM_NearestRound(benchmark::State& state) { run_rounds(state, false); }
 // D_T = 6, the Euclidean tree beside the coupled one (auction.tree: coupled).
@@ -137,5 +163,6 @@ BENCHMARK(BM_SelectiveRound)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NearestRound)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SelectiveD6Round)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CoupledD6Round)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SelectiveManyTasks)->Arg(500)->Arg(10000)->Unit(benchmark::kMillisecond);
 
 }  // namespace

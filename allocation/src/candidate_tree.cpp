@@ -7,37 +7,6 @@
 
 namespace mrta::allocation {
 
-using Neighbour = std::pair<std::int32_t, double>;
-
-namespace {
-
-/// Sorts the `keep` nearest entries of `list` to its front: by distance, then task id.
-void sort_prefix(std::vector<Neighbour>& list, std::size_t keep, const std::vector<TaskInfo>& tasks) {
-  auto nearer = [&tasks](const Neighbour& a, const Neighbour& b) {
-    if (a.second != b.second) return a.second < b.second;
-    return tasks[a.first].id < tasks[b.first].id;
-  };
-  keep = std::min(keep, list.size());
-  std::partial_sort(list.begin(), list.begin() + static_cast<std::ptrdiff_t>(keep), list.end(), nearer);
-  list.resize(keep);
-}
-
-}  // namespace
-
-void NeighbourTable::build(const std::vector<TaskInfo>& tasks, std::size_t keep) {
-  const std::size_t n = tasks.size();
-  keep_ = n == 0 ? 0 : std::min(keep, n - 1);
-  entries_.resize(n * keep_);
-  for (std::size_t i = 0; i < n; ++i) {
-    scratch_.clear();
-    for (std::size_t j = 0; j < n; ++j) {
-      if (j != i) scratch_.emplace_back(static_cast<std::int32_t>(j), distance(tasks[i].position, tasks[j].position));
-    }
-    sort_prefix(scratch_, keep_, tasks);
-    std::copy(scratch_.begin(), scratch_.end(), entries_.begin() + static_cast<std::ptrdiff_t>(i * keep_));
-  }
-}
-
 void CandidateTree::start(const std::vector<TaskInfo>& tasks, const std::vector<int>& widths, int depth) {
   widths_.assign(widths.begin(), widths.begin() + std::min<std::ptrdiff_t>(depth, std::ssize(widths)));
   depth_ = static_cast<int>(widths_.size());
@@ -78,7 +47,7 @@ void CandidateTree::build(const std::vector<TaskInfo>& tasks, const Vec2& root, 
   for (std::size_t j = 0; j < tasks.size(); ++j) {
     root_list_.emplace_back(static_cast<std::int32_t>(j), distance(root, tasks[j].position));
   }
-  sort_prefix(root_list_, std::size_t(widths_[0]), tasks);
+  sort_nearest_prefix(root_list_, std::size_t(widths_[0]), tasks);
   keep_at_root(tasks, root, keep_first);
   in_bundle_.assign(tasks.size(), 0);
   blocks_.assign(tasks.size(), {-1, -1});
@@ -146,7 +115,7 @@ void CandidateTree::build_by_cost(const std::vector<TaskInfo>& tasks, const Vec2
 
 const Neighbour* CandidateTree::neighbour(std::int32_t task, std::size_t k) {
   if (by_cost_ != nullptr) return by_cost_->at(static_cast<std::size_t>(task), k);
-  return k < neighbours_.kept() ? neighbours_.begin(static_cast<std::size_t>(task)) + k : nullptr;
+  return k < neighbours_.kept() ? neighbours_.row(static_cast<std::size_t>(task), *tasks_) + k : nullptr;
 }
 
 void CandidateTree::expand(std::int32_t node) {

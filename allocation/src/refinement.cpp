@@ -69,8 +69,8 @@ const std::vector<RefinedBundle>& Refinement::run(const CandidateTree& tree, con
 void Refinement::prepare(const CandidateTree& tree, const std::vector<TaskInfo>& tasks, const AgentState& self,
                          const AuctionDef& def, SegmentCache& cache) {
   const auto& nodes = tree.nodes();
-  task_count_ = tasks.size();
-  segments_.assign((task_count_ + 1) * task_count_, kUnchecked);
+  slots_.assign(nodes, tasks.size());
+  segments_.assign(slots_.count(), kUnchecked);
   memo_.assign(nodes.size(), kOpen);
   prefix_.resize(nodes.size());
   for (std::int32_t v = 1; v < std::ssize(nodes); ++v) load_known(nodes, v, tasks, cache);
@@ -140,7 +140,7 @@ void Refinement::first_scores(const std::vector<TreeNode>& nodes) {
     bool known = above == kAllKnown;
     double travel = travel_[n.parent];
     bool dead = false;
-    const double c = segment(nodes, v);
+    const double c = segment(v);
     if (!(c >= 0.0)) {  // unchecked (NaN) or unknown
       travel += n.edge_euclid * kLowerBoundScale;
       known = false;
@@ -187,7 +187,7 @@ Refinement::Score Refinement::score(const std::vector<TreeNode>& nodes, std::int
   bool known = true;  // every segment from the root to *it is known
   // Summed from the agent outwards, the order in which a bundle is travelled.
   for (auto it = path_.rbegin(); it != path_.rend(); ++it) {
-    const double c = segment(nodes, *it);
+    const double c = segment(*it);
     if (!(c >= 0.0)) {  // unchecked (NaN) or unknown
       s.travel += nodes[*it].edge_euclid * kLowerBoundScale;
       if (s.unknown < 0) s.unknown = *it;
@@ -221,7 +221,7 @@ Refinement::Score Refinement::score(const std::vector<TreeNode>& nodes, std::int
 
 void Refinement::load_known(const std::vector<TreeNode>& nodes, std::int32_t node, const std::vector<TaskInfo>& tasks,
                             SegmentCache& cache) {
-  double& c = segment(nodes, node);
+  double& c = segment(node);
   if (!std::isnan(c)) return;
   const TreeNode& n = nodes[node];
   if (n.parent == 0) {
@@ -237,13 +237,9 @@ void Refinement::price(const std::vector<TreeNode>& nodes, std::int32_t node, co
   const TreeNode& n = nodes[node];
   const CostResult r =
       n.parent == 0 ? cache.from_agent(tasks[n.task]) : cache.between(tasks[nodes[n.parent].task], tasks[n.task]);
-  segment(nodes, node) = r.ok() ? r.cost : kUnreachable;
+  segment(node) = r.ok() ? r.cost : kUnreachable;
 }
 
-double& Refinement::segment(const std::vector<TreeNode>& nodes, std::int32_t node) {
-  const TreeNode& n = nodes[node];
-  const std::size_t row = n.parent == 0 ? task_count_ : static_cast<std::size_t>(nodes[n.parent].task);
-  return segments_[row * task_count_ + static_cast<std::size_t>(n.task)];
-}
+double& Refinement::segment(std::int32_t node) { return segments_[static_cast<std::size_t>(slots_[node])]; }
 
 }  // namespace mrta::allocation

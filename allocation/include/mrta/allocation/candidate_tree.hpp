@@ -3,6 +3,7 @@
 // depth-limited, variable-width beam search over task orders by Euclidean distance, or, in
 // the coupled tree, by true path cost (docs/method.md).
 #include "mrta/allocation/cost_neighbours.hpp"
+#include "mrta/allocation/neighbour_table.hpp"
 #include "mrta/core/geometry.hpp"
 #include "mrta/core/task.hpp"
 
@@ -20,25 +21,6 @@ struct TreeNode {
   std::int32_t depth = 0;    ///< bundle size; 0 for the root
   double edge_euclid = 0.0;  ///< Euclidean length of the segment into this node, map units
   double euclid = 0.0;       ///< Euclidean estimate of the whole bundle, map units
-};
-
-/// Each task's other tasks by increasing Euclidean distance (ties by task id), kept to a
-/// prefix long enough for the tree: per round, so that expanding a node never sorts.
-class NeighbourTable {
- public:
-  /// Rebuilds the table for `tasks`, keeping the `keep` nearest neighbours of each task.
-  void build(const std::vector<TaskInfo>& tasks, std::size_t keep);
-  /// The kept neighbours of task index `i` as (task index, distance), nearest first.
-  const std::pair<std::int32_t, double>* begin(std::size_t i) const { return entries_.data() + i * keep_; }
-  /// Neighbours kept per task.
-  std::size_t kept() const { return keep_; }
-  /// One past the last kept neighbour of task index `i`.
-  const std::pair<std::int32_t, double>* end(std::size_t i) const { return begin(i) + keep_; }
-
- private:
-  std::size_t keep_ = 0;
-  std::vector<std::pair<std::int32_t, double>> entries_;  ///< row i: neighbours of task i
-  std::vector<std::pair<std::int32_t, double>> scratch_;
 };
 
 /// The rooted tree of candidate bundles, nodes in a flat array (node 0 is the root, parents

@@ -5,6 +5,7 @@
 #include "mrta/allocation/bid_limits.hpp"
 #include "mrta/allocation/candidate_tree.hpp"
 #include "mrta/allocation/segment_cache.hpp"
+#include "mrta/allocation/segment_slots.hpp"
 #include "mrta/core/scenario_def.hpp"
 
 #include <array>
@@ -56,13 +57,14 @@ class Refinement {
   Score score(const std::vector<TreeNode>& nodes, std::int32_t node);
   void price(const std::vector<TreeNode>& nodes, std::int32_t node, const std::vector<TaskInfo>& tasks,
              SegmentCache& cache);
-  double& segment(const std::vector<TreeNode>& nodes, std::int32_t node);
+  /// The cost of node's incoming segment, as this round knows it.
+  double& segment(std::int32_t node);
 
-  std::size_t task_count_ = 0;
   /// The round's tasks (for their deadlines) and limits, while run() runs.
   const std::vector<TaskInfo>* tasks_ = nullptr;
   const BidLimits* limits_ = nullptr;
-  std::vector<double> segments_;  ///< (tasks + 1) x tasks, row `tasks` is the agent; < 0 or NaN unknown
+  SegmentSlots slots_;            ///< where each node's segment is kept in segments_
+  std::vector<double> segments_;  ///< by slot; < 0 or NaN unknown
   std::vector<double> reward_;    ///< R_tot by bundle size
   std::vector<double> penalty_;   ///< switching penalty by first task index
   /// Per tree node: kKnown when every segment from the root to it is known (prefix_ holds

@@ -1,0 +1,60 @@
+#pragma once
+// Each announced task's nearest other tasks by Euclidean distance, the lists the candidate
+// tree expands from (paper, "Candidate Tree Generation").
+#include "mrta/core/geometry.hpp"
+#include "mrta/core/task.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace mrta::allocation {
+
+/// (task index, Euclidean distance) of one listed neighbour.
+using Neighbour = std::pair<std::int32_t, double>;
+
+/// Sorts the `keep` nearest entries of `list` to its front, by distance then task id, and
+/// drops the rest.
+void sort_nearest_prefix(std::vector<Neighbour>& list, std::size_t keep, const std::vector<TaskInfo>& tasks);
+
+/// Each task's other tasks by increasing Euclidean distance (ties by task id), kept to a
+/// prefix long enough for the tree. A task's list is made the first time it is asked for in
+/// a round, so a round costs time for the tasks the tree expands, not for all of them.
+class NeighbourTable {
+ public:
+  /// Tasks up to which a list compares the task with every other; above it, it searches a
+  /// bucket grid made once per build.
+  static constexpr std::size_t kPairwiseUpTo = 256;
+
+  /// Starts a table over `tasks` keeping the `keep` nearest neighbours of each task; the
+  /// pairwise or the grid search by the task count (kPairwiseUpTo).
+  void build(const std::vector<TaskInfo>& tasks, std::size_t keep) { build(tasks, keep, tasks.size() > kPairwiseUpTo); }
+  /// The same, with the search chosen: both give the same lists (the grid looks at fewer tasks).
+  void build(const std::vector<TaskInfo>& tasks, std::size_t keep, bool grid);
+
+  /// The kept neighbours of task index `i` as (task index, distance), nearest first: kept()
+  /// entries. `tasks` is the vector given to build(), or one equal to it.
+  const Neighbour* row(std::size_t i, const std::vector<TaskInfo>& tasks);
+  /// Neighbours kept per task.
+  std::size_t kept() const { return keep_; }
+
+ private:
+  void make_grid(const std::vector<TaskInfo>& tasks);
+  void search_pairwise(std::size_t i, const std::vector<TaskInfo>& tasks);
+  void search_grid(std::size_t i, const std::vector<TaskInfo>& tasks);
+  std::pair<int, int> bucket_of(const Vec2& p) const;
+
+  std::size_t keep_ = 0;
+  bool grid_ = false;
+  std::vector<Neighbour> entries_;  ///< row i: neighbours of task i, once ready_[i]
+  std::vector<std::uint8_t> ready_;
+  std::vector<Neighbour> scratch_;
+  std::vector<double> kth_;
+  // The grid: square buckets of side `side_` from (x0_, y0_), gx_ by gy_, tasks by bucket.
+  double x0_ = 0, y0_ = 0, side_ = 1;
+  int gx_ = 1, gy_ = 1;
+  std::vector<std::int32_t> bucket_start_, bucket_tasks_;
+};
+
+}  // namespace mrta::allocation
