@@ -97,7 +97,7 @@ int check_command(const CheckArgs& a) {
   const std::string& path = a.scenario;
   const io::Scenario s = load(path, a.sets);
   const ScenarioDef& d = s.def;
-  const GridMap inflated = inflate(s.map, d.map.agent_radius);
+  const GridMap& inflated = *s.inflated;
   std::cout << "scenario " << d.name << " (" << path << ")\n"
             << "map " << d.map.image << ": " << s.map.width() << "x" << s.map.height() << ", " << s.map.free_count()
             << " free cells, " << inflated.free_count() << " at agent radius " << io::format_number(d.map.agent_radius)

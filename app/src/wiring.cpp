@@ -15,7 +15,13 @@ SharedMaps share_maps(const GridMap& map, double agent_radius, StopToken stop) {
 }
 
 SharedMaps share_maps(const io::Scenario& scenario, StopToken stop) {
-  SharedMaps m = share_maps(scenario.map, scenario.def.map.agent_radius, stop);
+  SharedMaps m;
+  if (scenario.inflated) {  // inflated once, as the scenario loaded
+    m.map = std::make_shared<const GridMap>(scenario.map);
+    m.inflated = scenario.inflated;
+  } else {
+    m = share_maps(scenario.map, scenario.def.map.agent_radius, stop);
+  }
   m.changes = scenario.map_changes;
   return m;
 }

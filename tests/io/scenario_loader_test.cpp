@@ -174,6 +174,20 @@ TEST_F(ScenarioLoader, OverridesApply) {
   EXPECT_EQ(s.def.map.image, dir_.file("open.png"));
 }
 
+// The loaded scenario carries its map inflated at the (overridden) agent radius, made once
+// while loading: exactly mrta::inflate of its map.
+TEST_F(ScenarioLoader, CarriesTheMapInflatedAtTheAgentRadius) {
+  for (const char* radius : {"map.agent_radius=0", "map.agent_radius=0.4", "map.agent_radius=2"}) {
+    const Scenario s = load(kBase, {radius, "agents=[[14.5, 5.5]]"});
+    ASSERT_NE(s.inflated, nullptr) << radius;
+    const GridMap expected = inflate(s.map, s.def.map.agent_radius);
+    EXPECT_EQ(s.inflated->cells(), expected.cells()) << radius;
+    EXPECT_EQ(s.inflated->width(), s.map.width());
+  }
+  EXPECT_LT(load(kBase, {"map.agent_radius=2", "agents=[[14.5, 5.5]]"}).inflated->free_count(),
+            load(kBase, {"map.agent_radius=0"}).inflated->free_count());
+}
+
 // The last of two overrides of one key wins; an override may replace a whole section.
 TEST_F(ScenarioLoader, LaterOverrideWins) {
   const Scenario s = load(kBase, {"runs=5", "runs=7", "auction={widths: [2, 2], depth: 2}"});

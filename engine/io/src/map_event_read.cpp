@@ -131,7 +131,7 @@ void read_map_events(const Section& m, const std::string& source, ScenarioDef& d
 }
 
 std::vector<MapChange> check_map_events(const Reporter& rep, const ScenarioDef& def, const ScenarioNodes& nodes,
-                                        const GridMap& map) {
+                                        const GridMap& map, const GridMap& inflated_at_start) {
   const std::vector<MapEventDef>& events = def.map.events;
   if (events.empty()) return {};
   const std::int64_t end = def.mission.max_steps.value_or(MissionDef::kSafetyCapSteps);
@@ -152,7 +152,7 @@ std::vector<MapChange> check_map_events(const Reporter& rep, const ScenarioDef& 
   std::vector<MapChange> changes = resolve_map_events(map, events, images);
   // A start must stay usable: an event that buries one (obstacle or its inflation) is refused.
   GridMap raw = map;
-  GridMap inflated = inflate(map, def.map.agent_radius);
+  GridMap inflated = inflated_at_start;
   for (const MapChange& c : changes) {
     apply(raw, c);
     std::vector<Cell> flipped = c.blocked;

@@ -62,9 +62,9 @@ std::string radius_cause(const GridMap& map, const ScenarioDef& def, const Vec2&
 
 }  // namespace
 
-GridMap check_against_map(const Reporter& rep, const ScenarioDef& def, const ScenarioNodes& nodes, StopToken stop) {
+CheckedMap check_against_map(const Reporter& rep, const ScenarioDef& def, const ScenarioNodes& nodes, StopToken stop) {
   GridMap map = load_scenario_map(rep, def, nodes);
-  const GridMap inflated = inflate(map, def.map.agent_radius, stop);
+  GridMap inflated = inflate(map, def.map.agent_radius, stop);
   const double r = def.map.agent_radius;
   for (std::size_t i = 0; i < def.agents.size(); ++i)
     check_position(rep, nodes.agents[i], "agents[" + std::to_string(i) + "] start", def.agents[i].start, map, inflated,
@@ -86,7 +86,7 @@ GridMap check_against_map(const Reporter& rep, const ScenarioDef& def, const Sce
   if (def.tasks.initial > 0 && !any_reachable)
     rep.fail(nodes.initial,
              "tasks.initial is " + std::to_string(def.tasks.initial) + " but no free cell is reachable from an agent");
-  return map;
+  return {std::move(map), std::move(inflated)};
 }
 
 }  // namespace mrta::io

@@ -23,8 +23,10 @@ Scenario convert(YAML::Node root, const std::string& source, const std::vector<s
   ScenarioNodes nodes;
   Scenario s;
   s.def = read_scenario_def(rep, root, source, nodes);
-  s.map = check_against_map(rep, s.def, nodes, stop);
-  s.map_changes = check_map_events(rep, s.def, nodes, s.map);
+  CheckedMap checked = check_against_map(rep, s.def, nodes, stop);
+  s.map_changes = check_map_events(rep, s.def, nodes, checked.map, checked.inflated);
+  s.map = std::move(checked.map);
+  s.inflated = std::make_shared<const GridMap>(std::move(checked.inflated));
   return s;
 }
 

@@ -4,15 +4,18 @@
 #include "mrta/core/map_change.hpp"
 #include "mrta/core/scenario_def.hpp"
 
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace mrta::io {
 
-/// A validated scenario and its map (not inflated).
+/// A validated scenario, its map and the map inflated at the agents' radius.
 struct Scenario {
   ScenarioDef def;
   GridMap map;
+  /// The map inflated by def.map.agent_radius (mrta::inflate), made once while loading.
+  std::shared_ptr<const GridMap> inflated;
   std::vector<MapChange> map_changes;  ///< map.events resolved against the map, time order
 };
 
