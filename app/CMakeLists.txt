@@ -11,6 +11,7 @@ add_library(mrta_app STATIC
   src/peak_memory.cpp
   src/plugins_listing.cpp
   src/run_progress.cpp
+  src/progress_heartbeat.cpp
   src/run_resume.cpp
   src/run_summary.cpp
   src/runner.cpp

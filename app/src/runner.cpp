@@ -3,6 +3,7 @@
 #include "mrta/app/core_split.hpp"
 #include "mrta/app/interrupt.hpp"
 #include "mrta/app/peak_memory.hpp"
+#include "mrta/app/progress_heartbeat.hpp"
 #include "mrta/app/results_writer.hpp"
 #include "mrta/app/run_manifest.hpp"
 #include "mrta/app/wiring.hpp"
@@ -79,6 +80,13 @@ std::optional<RunOutput> run_one(const io::Scenario& scenario, const SharedMaps&
   RunOutput out;
   const std::string dump_dir = (fs::path(req.out) / "rounds" / ("run-" + std::to_string(run))).string();
   if (req.dump_rounds) io::make_dirs(dump_dir);
+  // A watcher keeps the progress line alive through a long round (see progress_heartbeat.hpp).
+  std::optional<ProgressHeartbeat> beat;
+  if (observe) {
+    beat.emplace(observe);
+    beat->publish(status_of(*sim, def));
+    sim->on_round_start([&beat](std::int64_t step) { beat->round_started(step); });
+  }
   sim->on_round([&](const sim::RoundRecord& round) {
     out.rounds += rounds_csv_rows(run, round, req.timing);
     if (req.dump_rounds)
@@ -89,7 +97,7 @@ std::optional<RunOutput> run_one(const io::Scenario& scenario, const SharedMaps&
   // half-written.
   try {
     while (!interrupted() && sim->process_next())
-      if (observe) observe(status_of(*sim, def));
+      if (beat) beat->publish(status_of(*sim, def));
     if (interrupted()) return std::nullopt;
     out.result = sim->result();
     out.tasks = tasks_csv_rows(run, sim->tasks());
@@ -98,10 +106,10 @@ std::optional<RunOutput> run_one(const io::Scenario& scenario, const SharedMaps&
         !fs::exists(fs::path(snapshot_dir(req, run)) / ("step-" + std::to_string(sim->time()) + ".png")))
       sinks.snapshots->on_frame(sim->snapshot());
     if (sinks.video) {
-      if (observe) {
+      if (beat) {
         RunStatus s = status_of(*sim, def);
         s.activity = "encoding video";
-        observe(s);
+        beat->publish(s);
       }
       sinks.video->finish();
     }

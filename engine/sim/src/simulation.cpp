@@ -156,6 +156,7 @@ void Simulation::on_arrival() {
 void Simulation::on_auction() {
   if (mission_done() || pool_.open_count() == 0) return;
   inform_stranded_agents();
+  if (round_start_observer_) round_start_observer_(time_);
   RoundRecord record;
   record.time = time_;
   record.announcement = make_announcement(time_, pool_.open_tasks());

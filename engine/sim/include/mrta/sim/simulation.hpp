@@ -99,6 +99,8 @@ class Simulation {
   void attach(const FrameRequest& request);
   /// Called after every auction round.
   void on_round(std::function<void(const RoundRecord&)> observer) { round_observer_ = std::move(observer); }
+  /// Called as an auction round starts, with its step (before the agents bid).
+  void on_round_start(std::function<void(std::int64_t)> observer) { round_start_observer_ = std::move(observer); }
 
   /// Runs until the mission ends; returns the result.
   RunResult run();
@@ -172,6 +174,7 @@ class Simulation {
   std::vector<ChangedCell> marks_;                     ///< cells changed by events, for observers
   std::vector<FrameRequest> frames_;
   std::function<void(const RoundRecord&)> round_observer_;
+  std::function<void(std::int64_t)> round_start_observer_;
   std::int64_t time_ = 0;
   std::int64_t end_cap_ = 0;
   std::int64_t last_frame_ = -1;
