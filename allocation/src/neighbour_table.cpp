@@ -92,7 +92,7 @@ void NeighbourTable::search_grid(std::size_t i, const std::vector<TaskInfo>& tas
   const auto visit = [&](int bx0, int bx1, int by) {
     if (by < 0 || by >= gy_) return;
     for (int bx = std::max(bx0, 0); bx <= std::min(bx1, gx_ - 1); ++bx) {
-        const std::size_t b = static_cast<std::size_t>(by) * static_cast<std::size_t>(gx_) + static_cast<std::size_t>(bx);
+      const std::size_t b = static_cast<std::size_t>(by) * static_cast<std::size_t>(gx_) + static_cast<std::size_t>(bx);
       for (std::int32_t k = bucket_start_[b]; k < bucket_start_[b + 1]; ++k) {
         const auto j = static_cast<std::size_t>(bucket_tasks_[static_cast<std::size_t>(k)]);
         if (j != i) scratch_.emplace_back(static_cast<std::int32_t>(j), distance(p, tasks[j].position));

@@ -21,8 +21,7 @@ std::vector<TaskInfo> tasks_at(const std::vector<Vec2>& points, std::uint64_t se
   Rng rng(seed);
   for (std::size_t i = ids.size(); i > 1; --i) std::swap(ids[i - 1], ids[rng.below(i)]);
   std::vector<TaskInfo> tasks;
-  for (std::size_t i = 0; i < points.size(); ++i)
-    tasks.push_back(TaskInfo{ids[i], cell_of(points[i]), points[i]});
+  for (std::size_t i = 0; i < points.size(); ++i) tasks.push_back(TaskInfo{ids[i], cell_of(points[i]), points[i]});
   return tasks;
 }
 
