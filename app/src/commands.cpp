@@ -22,6 +22,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <thread>
 
 namespace mrta::app {
@@ -311,13 +312,24 @@ int maps_command(const MapsArgs& a) {
   const int scale = a.scale;
   const std::string& out = a.out;
   if (scale < 1 || scale > 16) throw InputError("--scale", "must be in 1..16, got " + std::to_string(scale));
-  io::make_dirs(out);
+  // Each figure is OUT/<file stem>.png: two maps of one stem (arena.png and arena.map, or
+  // a/x.png and b/x.png) would write one file, so they are refused before anything is written.
+  std::map<std::string, std::string> by_stem;
   for (const std::string& path : a.maps) {
-    const GridMap map = io::load_map(path);
-    render::Renderer renderer(map.width(), map.height(), render::RenderStyle{scale, false});
+    const auto [it, fresh] = by_stem.emplace(fs::path(path).stem().string(), path);
+    if (!fresh)
+      throw InputError(path, "its figure would be " + (fs::path(out) / (it->first + ".png")).string() + ", as " +
+                                 it->second + "'s is; rename one of the two maps");
+  }
+  // Every map is read before any figure is written: a bad one leaves no figures behind.
+  std::vector<GridMap> maps;
+  for (const std::string& path : a.maps) maps.push_back(io::load_map(path));
+  io::make_dirs(out);
+  for (std::size_t i = 0; i < maps.size(); ++i) {
+    render::Renderer renderer(maps[i].width(), maps[i].height(), render::RenderStyle{scale, false});
     WorldSnapshot snap;
-    snap.map = &map;
-    const std::string target = (fs::path(out) / (fs::path(path).stem().string() + ".png")).string();
+    snap.map = &maps[i];
+    const std::string target = (fs::path(out) / (fs::path(a.maps[i]).stem().string() + ".png")).string();
     render::write_png(target, renderer.draw(snap));
     std::cout << target << "\n";
   }

@@ -224,6 +224,16 @@ TEST(Cli, RenderAndMapsCommands) {
   EXPECT_EQ(be32(20), 32u * 3);  // IHDR height
   EXPECT_TRUE(fs::exists(out / "split.png"));
   fs::remove_all(out);
+  // Two maps of one stem would write one figure: refused, nothing written.
+  const Output clash =
+      run("maps " + data("rooms.png") + " " + data("split.png") + " " + data("rooms.png") + " --out " + out.string());
+  EXPECT_EQ(clash.status, 2) << clash.text;
+  EXPECT_NE(clash.text.find("rooms.png's is; rename one of the two maps"), std::string::npos) << clash.text;
+  EXPECT_FALSE(fs::exists(out));
+  // A bad map anywhere in the list: exit 2 before any figure is written.
+  const Output bad = run("maps " + data("rooms.png") + " " + data("missing.png") + " --out " + out.string());
+  EXPECT_EQ(bad.status, 2) << bad.text;
+  EXPECT_FALSE(fs::exists(out / "rooms.png"));
 }
 
 // An output folder that cannot be created is a clear error, exit 2, nothing written.
