@@ -15,7 +15,7 @@ namespace mrta::allocation {
 namespace {
 
 // Tasks at the given points, ids shuffled so that id order is not index order.
-std::vector<TaskInfo> tasks_at(const std::vector<Vec2>& points, std::uint64_t seed) {
+std::vector<TaskInfo> tasks_at_points(const std::vector<Vec2>& points, std::uint64_t seed) {
   std::vector<TaskId> ids(points.size());
   for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = TaskId(7 * i + 3);
   Rng rng(seed);
@@ -65,7 +65,7 @@ TEST(NeighbourTable, GridSearchEqualsPairwise) {
       Rng rng(n * 31 + name.size());
       std::vector<Vec2> points;
       for (std::size_t i = 0; i < n; ++i) points.push_back(layout(rng, i));
-      const auto tasks = tasks_at(points, n);
+      const auto tasks = tasks_at_points(points, n);
       for (const std::size_t keep : {0u, 1u, 6u, 13u, 1000u})
         expect_same_tables(tasks, keep, name + " n=" + std::to_string(n) + " keep=" + std::to_string(keep));
     }
@@ -77,7 +77,7 @@ TEST(NeighbourTable, ListsAreTheNearestByDistanceThenId) {
   Rng rng(4);
   std::vector<Vec2> points;
   for (int i = 0; i < 400; ++i) points.push_back(Vec2(rng.below(30) + 0.5, rng.below(30) + 0.5));
-  const auto tasks = tasks_at(points, 4);
+  const auto tasks = tasks_at_points(points, 4);
   NeighbourTable table;
   table.build(tasks, 8);
   ASSERT_EQ(table.kept(), 8u);

@@ -13,7 +13,7 @@
 namespace mrta::allocation {
 namespace {
 
-const std::vector<int> kPaperWidths = {6, 5, 4, 3, 3, 3, 2, 1, 1};
+const std::vector<int> kSlotWidths = {6, 5, 4, 3, 3, 3, 2, 1, 1};
 
 // The segment of node v: (parent's task, or -1 for the agent; v's task).
 std::pair<std::int32_t, std::int32_t> segment_of(const std::vector<TreeNode>& nodes, std::size_t v) {
@@ -43,7 +43,7 @@ TEST(SegmentSlots, OneSlotPerSegmentInBothForms) {
     for (const int n : {1, 2, 12, 50, 400}) {
       const auto tasks = test::random_instance(seed, 200, 0, n, 0).announcement.tasks;
       CandidateTree tree;
-      tree.build(tasks, Vec2(31.5, 77.25), kPaperWidths, 9);
+      tree.build(tasks, Vec2(31.5, 77.25), kSlotWidths, 9);
       const auto& nodes = tree.nodes();
       SegmentSlots table, hashed;
       table.assign(nodes, tasks.size());
@@ -64,7 +64,7 @@ TEST(SegmentSlots, OneSlotPerSegmentInBothForms) {
 TEST(SegmentSlots, StorageFollowsTheTreeNotTheTaskCount) {
   const auto tasks = test::random_instance(5, 2000, 0, 20000, 0).announcement.tasks;
   CandidateTree tree;
-  tree.build(tasks, Vec2(1000.5, 1000.5), kPaperWidths, 9);
+  tree.build(tasks, Vec2(1000.5, 1000.5), kSlotWidths, 9);
   SegmentSlots slots;
   slots.assign(tree.nodes(), tasks.size());
   expect_one_slot_per_segment(slots, tree.nodes());
@@ -79,7 +79,7 @@ TEST(SegmentSlots, ReassignStartsAfresh) {
   CandidateTree tree;
   SegmentSlots slots;
   for (const auto* tasks : {&many, &few, &many}) {
-    tree.build(*tasks, Vec2(10.5, 10.5), kPaperWidths, 6);
+    tree.build(*tasks, Vec2(10.5, 10.5), kSlotWidths, 6);
     slots.assign(tree.nodes(), tasks->size());
     expect_one_slot_per_segment(slots, tree.nodes());
   }
