@@ -3,6 +3,7 @@
 #include "cbc_solver.hpp"
 
 #include "clp_stop.hpp"
+#include "column_reduction.hpp"
 
 #include "set_packing.hpp"
 
@@ -78,7 +79,8 @@ std::vector<double> greedy_start(const WdpProblem& problem, const std::vector<in
   return x;
 }
 
-constexpr int kStoppedOnGap = 2;  // CbcModel::secondaryStatus()
+constexpr int kStoppedOnGap = 2;              // CbcModel::secondaryStatus()
+constexpr double kDominanceTolerance = 1e-9;  // the exact solver's: a swap must gain more than this
 
 SolveStatus status_of(const CbcModel& model) {
   if (model.bestSolution() == nullptr) return SolveStatus::Failed;
@@ -92,7 +94,10 @@ SolveResult CbcSolver::solve(const WdpProblem& problem) {
   check_problem(problem);
   if (const double scale = unit_scale(problem); scale != 1.0)
     return unscaled(problem, solve(scaled_values(problem, scale)), scale);
-  const std::vector<int> columns = positive_columns(problem);
+  // Columns no optimum needs go first, as for the exact solver: a bidder prices each task set
+  // in several orders, and CBC's root strong branching on the repeats could take seconds
+  // where the reduced program takes milliseconds.
+  const std::vector<int> columns = undominated_columns(problem, positive_columns(problem), kDominanceTolerance);
   SolveResult result;
   result.status = SolveStatus::Optimal;
   if (columns.empty()) return result;
