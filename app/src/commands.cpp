@@ -323,7 +323,13 @@ int maps_command(const MapsArgs& a) {
   }
   // Every map is read before any figure is written: a bad one leaves no figures behind.
   std::vector<GridMap> maps;
-  for (const std::string& path : a.maps) maps.push_back(io::load_map(path));
+  for (const std::string& path : a.maps) {
+    maps.push_back(io::load_map(path));
+    const std::string problem =
+        render::frame_size_problem(maps.back().width(), maps.back().height(), render::RenderStyle{scale, false});
+    if (!problem.empty())
+      throw InputError(path, "at --scale " + std::to_string(scale) + " " + problem + "; lower --scale");
+  }
   io::make_dirs(out);
   for (std::size_t i = 0; i < maps.size(); ++i) {
     render::Renderer renderer(maps[i].width(), maps[i].height(), render::RenderStyle{scale, false});

@@ -8,8 +8,10 @@
 #include "mrta/app/run_manifest.hpp"
 #include "mrta/app/wiring.hpp"
 #include "mrta/app/work_pool.hpp"
+#include "mrta/core/error.hpp"
 #include "mrta/io/atomic_file.hpp"
 #include "mrta/render/frame_sinks.hpp"
+#include "mrta/render/renderer.hpp"
 
 #include <filesystem>
 #include <iostream>
@@ -54,6 +56,13 @@ RunSinks attach_sinks(sim::Simulation& sim, const ScenarioDef& def, const GridMa
   return sinks;
 }
 
+// The largest render.scale whose frame the renderer can draw for this map (0: none).
+int largest_drawable_scale(const GridMap& map, render::RenderStyle style) {
+  for (; style.scale > 0; --style.scale)
+    if (render::frame_size_problem(map.width(), map.height(), style).empty()) return style.scale;
+  return 0;
+}
+
 RunStatus status_of(const sim::Simulation& sim, const ScenarioDef& def) {
   RunStatus s;
   s.step = sim.time();
@@ -64,6 +73,22 @@ RunStatus status_of(const sim::Simulation& sim, const ScenarioDef& def) {
 }
 
 }  // namespace
+
+void check_drawable(const io::Scenario& scenario, const RunRequest& req) {
+  const bool draws = (req.snapshots && (!scenario.def.render.snapshots.empty() || req.final_snapshot)) || req.video;
+  if (!draws) return;
+  const render::RenderStyle style = render_style(scenario.def.render);
+  const std::string problem = render::frame_size_problem(scenario.map.width(), scenario.map.height(), style);
+  if (problem.empty()) return;
+  const int fits = largest_drawable_scale(scenario.map, style);
+  throw InputError("render.scale", "the " + std::to_string(scenario.map.width()) + "x" +
+                                       std::to_string(scenario.map.height()) + " map at render.scale " +
+                                       std::to_string(style.scale) + ": " + problem +
+                                       (fits > 1    ? "; render.scale " + std::to_string(fits) + " or less draws it"
+                                        : fits == 1 ? "; render.scale 1 draws it"
+                                                    : "; a map this large cannot be drawn") +
+                                       " (or leave out the snapshots and video: --no-render)");
+}
 
 std::string snapshot_dir(const RunRequest& req, int run) {
   const fs::path base = req.snapshots_dir.empty() ? fs::path(req.out) / "snapshots" : fs::path(req.snapshots_dir);
@@ -155,6 +180,7 @@ void write_tables(const ScenarioDef& def, const RunRequest& req, const std::vect
 }  // namespace
 
 RunReport run_scenario(const io::Scenario& scenario, const RunRequest& req, const KeptRuns& kept) {
+  check_drawable(scenario, req);
   io::make_dirs(req.out);
   const SharedMaps maps = share_maps(scenario, interrupt_token());
   RunReport report;

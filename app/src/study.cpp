@@ -152,8 +152,9 @@ Workload make_workload(const std::string& out, const std::vector<LoadedCell>& ce
   w.rounds_path = (fs::path(out) / "rounds.csv").string();
   w.tasks_path = (fs::path(out) / "tasks.csv").string();
   for (std::size_t c = 0; c < cells.size(); ++c) {
-    w.maps.push_back(share_maps(cells[c].scenario, interrupt_token()));
     w.requests.push_back(cell_request(out, cells[c], a));
+    check_drawable(cells[c].scenario, w.requests.back());
+    w.maps.push_back(share_maps(cells[c].scenario, interrupt_token()));
     for (int run = 0; run < cells[c].runs; ++run, ++w.total) {
       if (static_cast<int>(w.total % static_cast<std::size_t>(shard.count)) != shard.index) continue;
       if (!done.count({cells[c].cell->name, run})) w.jobs.push_back({c, run});

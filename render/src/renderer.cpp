@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -50,6 +51,20 @@ struct Renderer::Impl {
   MapLayer map_layer;
 };
 
+std::string frame_size_problem(int map_width, int map_height, const RenderStyle& style) {
+  const std::int64_t w = std::int64_t(map_width) * style.scale;
+  const std::int64_t h = std::int64_t(map_height) * style.scale +
+                         layout_band(int(std::min<std::int64_t>(w, INT32_MAX)),
+                                     int(std::min<std::int64_t>(std::int64_t(map_height) * style.scale, INT32_MAX)),
+                                     style.step_counter, style.legend)
+                             .height();
+  const std::int64_t ss = style.supersample;
+  if (w * ss * h * ss <= kMaxDrawnPixels) return {};
+  return "the frame would be " + std::to_string(w) + " x " + std::to_string(h) + " px, drawn " +
+         std::to_string(w * ss) + " x " + std::to_string(h * ss) + " at supersample " + std::to_string(ss) +
+         ": more than the " + std::to_string(kMaxDrawnPixels) + " drawn px the renderer can draw";
+}
+
 Renderer::Renderer(int map_width, int map_height, const RenderStyle& style) {
   if (map_width <= 0 || map_height <= 0 || style.scale <= 0 ||
       (style.supersample != 1 && style.supersample != 2 && style.supersample != 4)) {
@@ -57,6 +72,8 @@ Renderer::Renderer(int map_width, int map_height, const RenderStyle& style) {
                              ", scale " + std::to_string(style.scale) + " or supersample " +
                              std::to_string(style.supersample));
   }
+  if (const std::string problem = frame_size_problem(map_width, map_height, style); !problem.empty())
+    throw std::runtime_error("Renderer: " + problem);
   impl_ = std::make_unique<Impl>(map_width, map_height, style);
 }
 

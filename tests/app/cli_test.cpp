@@ -236,6 +236,24 @@ TEST(Cli, RenderAndMapsCommands) {
   EXPECT_FALSE(fs::exists(out / "rooms.png"));
 }
 
+// Snapshots of a map too large to draw at its render.scale: exit 2 at render.scale with the
+// largest scale that draws, before any run (nothing written); --no-render runs.
+TEST(Cli, FrameTooLargeToDrawIsRefusedBeforeTheRuns) {
+  const fs::path out = scratch("frame-limit");
+  const std::string scenario = std::string(MRTA_SOURCE_DIR) + "/scenarios/scale/map_1024.yaml";
+  const Output o = run("render " + scenario + " --at 0 --set render.scale=12 --out " + out.string());
+  EXPECT_EQ(o.status, 2) << o.text;
+  EXPECT_NE(o.text.find("error: render.scale: the 1024x1024 map at render.scale 12"), std::string::npos) << o.text;
+  EXPECT_NE(o.text.find("render.scale 11 or less draws it"), std::string::npos) << o.text;
+  EXPECT_FALSE(fs::exists(out));
+  const Output plain = run("run " + scenario +
+                           " --runs 1 --set render.scale=12 --set mission.max_steps=1 --quiet "
+                           "--no-render --out " +
+                           out.string());
+  EXPECT_EQ(plain.status, 0) << plain.text;
+  fs::remove_all(out);
+}
+
 // An output folder that cannot be created is a clear error, exit 2, nothing written.
 TEST(Cli, UnwritableOutputFolder) {
   const Output o = run("run " + data("small.yaml") + " --quiet --out /proc/mrtasim-cannot-write");

@@ -335,3 +335,26 @@ TEST(RendererTasks, ExpiredTaskIsARedCrossInARing) {
 
 }  // namespace
 }  // namespace mrta::render
+
+namespace mrta::render {
+namespace {
+
+// A frame above kMaxDrawnPixels is refused before OSMesa sees it (it crashed Mesa's
+// rasteriser): a 1024 x 1024 map draws at scale 11 (11264 px, 22528 drawn at supersample 2)
+// and not at scale 12; without supersampling scale 16 fits.
+TEST(RendererLimits, FramesAboveTheDrawnPixelLimitAreRefused) {
+  EXPECT_EQ(frame_size_problem(1024, 1024, RenderStyle{11, false}), "");
+  const std::string problem = frame_size_problem(1024, 1024, RenderStyle{12, false});
+  EXPECT_EQ(problem,
+            "the frame would be 12288 x 12288 px, drawn 24576 x 24576 at supersample 2: more than the 536870911 drawn "
+            "px the renderer can draw");
+  EXPECT_EQ(frame_size_problem(1024, 1024, RenderStyle{16, false, 1}), "");
+  EXPECT_NE(frame_size_problem(8192, 8192, RenderStyle{16, true, 4}), "");
+  // The band above the map counts: a map just fitting without it does not fit with it.
+  EXPECT_EQ(frame_size_problem(8192, 16380, RenderStyle{1, false, 2}), "");
+  EXPECT_NE(frame_size_problem(8192, 16380, RenderStyle{1, true, 2}), "");
+  EXPECT_THROW(Renderer(1024, 1024, RenderStyle{12, false}), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace mrta::render

@@ -47,6 +47,10 @@ struct RunOutput {
 /// final flush with the activity "encoding video").
 using StatusObserver = std::function<void(const RunStatus&)>;
 
+/// Throws mrta::InputError (at render.scale) when the request draws frames (snapshots or a
+/// video) that the renderer cannot draw for the scenario's map at its render.scale.
+void check_drawable(const io::Scenario& scenario, const RunRequest& request);
+
 /// Runs run number `run` of a scenario (seed run_seed(seed, run)) with the request's
 /// rendering and dump options; nullopt when SIGINT/SIGTERM stopped it before the end.
 std::optional<RunOutput> run_one(const io::Scenario& scenario, const SharedMaps& maps, const RunRequest& request,

@@ -22,6 +22,16 @@ struct RenderStyle {
 /// brown, magenta, olive, cycling.
 Rgb agent_colour(int index);
 
+/// Largest frame drawn, in drawn pixels (output width x height x supersample^2): OSMesa's
+/// software rasteriser addresses the RGBA buffer with 32-bit offsets, and a larger frame
+/// crashed it (a 12288 px square frame at supersample 2; 11264 px drew).
+inline constexpr std::int64_t kMaxDrawnPixels = (std::int64_t(1) << 29) - 1;
+
+/// Empty when a map of `map_width` x `map_height` cells can be drawn in `style`; else what
+/// is wrong, e.g. "the frame would be 16384 x 16408 px, drawn 32768 x 32816 at supersample 2:
+/// more than the 536870911 drawn px the renderer can draw".
+std::string frame_size_problem(int map_width, int map_height, const RenderStyle& style);
+
 /// Number of OSMesa contexts created in this process so far (for the rendering-off test).
 std::int64_t contexts_created();
 
@@ -31,7 +41,8 @@ std::int64_t contexts_created();
 class Renderer {
  public:
   /// A renderer for maps of `map_width` x `map_height` cells; throws std::runtime_error
-  /// for a bad size, scale or supersample, or when no OSMesa context can be created.
+  /// for a bad size, scale or supersample, a frame above kMaxDrawnPixels
+  /// (frame_size_problem), or when no OSMesa context can be created.
   Renderer(int map_width, int map_height, const RenderStyle& style);
   ~Renderer();
   Renderer(const Renderer&) = delete;
