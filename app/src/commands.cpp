@@ -23,6 +23,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <sstream>
 #include <thread>
 
 namespace mrta::app {
@@ -193,7 +194,9 @@ int run_command(const RunArgs& a) {
     }
   const RunReport report = run_scenario(s, req, kept);
   if (a.quiet) return report.status;
-  std::ostream& os = a.summary ? std::cout : std::cerr;
+  // The summary is written in one piece: stderr is unbuffered, and a log shared with other
+  // jobs would otherwise get it in dozens of small writes, interleaved.
+  std::ostringstream os;
   const std::string runs_path = (fs::path(req.out) / "runs.csv").string();
   const std::string runs_csv = read_text_file(runs_path);
   const std::vector<SummaryRow> rows = summarise_runs(runs_csv, "method", runs_path);
@@ -216,6 +219,7 @@ int run_command(const RunArgs& a) {
     outputs.emplace_back("snapshots", (fs::path(req.out) / "snapshots" / "run-K" / "step-T.png").string());
   if (report.video_written) outputs.emplace_back("video", req.video_path);
   print_outputs(os, outputs);
+  (a.summary ? std::cout : std::cerr) << os.str() << std::flush;
   return report.status;
 }
 

@@ -119,7 +119,7 @@ void add_render(CLI::App& app, Commands& commands) {
   c->add_option("scenario", a.scenario, "Scenario YAML")->required();
   c->add_option("--at", a.at, "Steps, e.g. 0,100,275,520 or 0,end (default: render.snapshots)");
   c->add_option("--run", a.run, "Run index (seed derivation)")->check(integer_in(0, 1000000));
-  c->add_option("--out", a.out, "Output folder (default: out/<scenario name>/render)");
+  c->add_option("--out", a.out, "Output folder (default: out/<scenario name>); frames go to OUT/render/run-K");
   c->add_option("--set", a.sets, "Override a key (repeatable)");
   c->add_flag("--video", a.video, "Write OUT/<name>.mp4");
   c->add_flag("--force", a.force, "Clear the earlier images and video of OUT first");

@@ -34,10 +34,11 @@ void RunProgress::update(const RunStatus& status) {
   const double since = std::chrono::duration<double>(now - last_).count();
   const bool new_activity = status.activity != last_activity_;
   if (shown_ && !new_activity && since < (style_ == ProgressStyle::Bar ? 0.25 : every_s_)) return;
+  // One write a line: stderr is unbuffered, and a shared log would get the pieces interleaved.
   if (style_ == ProgressStyle::Bar)
-    out_ << "\r" << text(status, elapsed) << "\033[K" << std::flush;  // erase what a longer line left
+    out_ << ("\r" + text(status, elapsed) + "\033[K") << std::flush;  // erase what a longer line left
   else
-    out_ << text(status, elapsed) << "\n" << std::flush;
+    out_ << (text(status, elapsed) + "\n") << std::flush;
   shown_ = true;
   last_ = now;
   last_activity_ = status.activity;

@@ -99,16 +99,24 @@ std::optional<RunOutput> run_one(const io::Scenario& scenario, const SharedMaps&
                                  const StatusObserver& observe) {
   const ScenarioDef& def = scenario.def;
   SteadyClock clock(req.timing);
+  // A watcher keeps the progress line alive through long calls (see progress_heartbeat.hpp):
+  // building the world of a large map, a long round.
+  std::optional<ProgressHeartbeat> beat;
+  if (observe) {
+    beat.emplace(observe);
+    RunStatus building;
+    building.last_step = def.mission.max_steps;
+    building.tasks_total = def.tasks.initial + static_cast<int>(def.tasks.points.size());
+    building.activity = "building the world";
+    beat->publish(building);
+  }
   auto sim = make_simulation(def, maps, run_seed(def.seed, static_cast<std::uint64_t>(run)), &clock, {},
                              interrupt_token(), std::max(req.threads, 1));
   RunSinks sinks = attach_sinks(*sim, def, scenario.map, req, run);
   RunOutput out;
   const std::string dump_dir = (fs::path(req.out) / "rounds" / ("run-" + std::to_string(run))).string();
   if (req.dump_rounds) io::make_dirs(dump_dir);
-  // A watcher keeps the progress line alive through a long round (see progress_heartbeat.hpp).
-  std::optional<ProgressHeartbeat> beat;
-  if (observe) {
-    beat.emplace(observe);
+  if (beat) {
     beat->publish(status_of(*sim, def));
     sim->on_round_start([&beat](std::int64_t step) { beat->round_started(step); });
   }

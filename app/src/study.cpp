@@ -195,9 +195,10 @@ std::size_t run_pool(const Workload& w, int jobs, Progress& progress) {
 }
 
 // One line per cell, over every run now in runs.csv (earlier sessions' included).
+// In one write: stderr is unbuffered, and a shared log would get it interleaved otherwise.
 void print_summary(std::ostream& os, const Workload& w, bool timing) {
   const std::vector<SummaryRow> rows = summarise_runs(read_text_file(w.runs_path), "cell", w.runs_path);
-  os << "summary (" << w.runs_path << "):\n" << summary_table(rows, "cell", timing);
+  os << ("summary (" + w.runs_path + "):\n" + summary_table(rows, "cell", timing)) << std::flush;
 }
 
 void list_cells(const std::vector<LoadedCell>& cells) {

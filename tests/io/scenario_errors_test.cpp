@@ -367,7 +367,7 @@ std::vector<ErrorCase> error_cases() {
        with_events({"{at: 5, image: dark.png}"}),
        {},
        "4:22",
-       "is 4x4 px but map.image is 20x10 px; an event image must have the map's size"},
+       "is 4x4 cells but map.image is 20x10 cells; an event image must have the map's size"},
       {"event at a negative step",
        with_events({"{at: -1, block: [5, 5, 6, 6]}"}),
        {},

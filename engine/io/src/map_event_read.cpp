@@ -97,8 +97,8 @@ GridMap load_event_image(const Reporter& rep, const YAML::Node& at, const std::s
   }
   if (image.width() != map.width() || image.height() != map.height())
     rep.fail(at, what + ".image " + e.image + " is " + std::to_string(image.width()) + "x" +
-                     std::to_string(image.height()) + " px but map.image is " + std::to_string(map.width()) + "x" +
-                     std::to_string(map.height()) + " px; an event image must have the map's size");
+                     std::to_string(image.height()) + " cells but map.image is " + std::to_string(map.width()) + "x" +
+                     std::to_string(map.height()) + " cells; an event image must have the map's size");
   return image;
 }
 
