@@ -26,6 +26,7 @@ add_library(mrta_allocation
   src/nearest_bidder.cpp
   src/candidate_tree.cpp
   src/neighbour_table.cpp
+  src/task_grid.cpp
   src/cost_neighbours.cpp
   src/refinement.cpp
   src/segment_cache.cpp

@@ -16,6 +16,8 @@ void CostNeighbours::reset(const std::vector<TaskInfo>& tasks, const Vec2& root,
   root_ = root;
   rows_.resize(tasks.size() + 1);
   for (Row& r : rows_) r.started = false;
+  grid_ = tasks.size() > kQueueAllUpTo;
+  if (grid_) grid_tasks_.build(tasks);
 }
 
 bool CostNeighbours::later(const Pending& a, const Pending& b) const {
@@ -30,6 +32,11 @@ void CostNeighbours::start(std::size_t row) {
   r.listed.clear();
   r.queue.clear();
   const Vec2 from = row == tasks.size() ? root_ : tasks[row].position;
+  r.rings.reset();
+  if (grid_) {
+    r.rings = grid_tasks_.rings_from(from);
+    return;
+  }
   for (std::size_t j = 0; j < tasks.size(); ++j) {
     if (j == row) continue;
     r.queue.push_back(
@@ -38,12 +45,34 @@ void CostNeighbours::start(std::size_t row) {
   heap4::make(r.queue, [this](const Pending& a, const Pending& b) { return later(a, b); });
 }
 
+// A task not yet queued lies at least reach() from the row's point, so its key (a lower bound
+// scaled by kLowerBoundScale, or its exact cost, which is larger) is at least reach() times
+// that scale: a front below that, by a margin for rounding, comes before every such task.
+void CostNeighbours::feed(std::size_t row) {
+  Row& r = rows_[row];
+  if (!r.rings) return;
+  const std::vector<TaskInfo>& tasks = *tasks_;
+  const Vec2 from = row == tasks.size() ? root_ : tasks[row].position;
+  const auto order = [this](const Pending& a, const Pending& b) { return later(a, b); };
+  const auto queue = [&](std::int32_t j) {
+    if (static_cast<std::size_t>(j) != row)
+      heap4::push(r.queue,
+                  Pending{distance(from, tasks[static_cast<std::size_t>(j)].position) * kLowerBoundScale, j, false},
+                  order);
+  };
+  while (!r.rings->done() &&
+         (r.queue.empty() || r.queue.front().key >= r.rings->reach() * kLowerBoundScale * (1.0 - 1e-9) - 1e-9))
+    r.rings->next(queue);
+}
+
 const CostNeighbours::Neighbour* CostNeighbours::at(std::size_t row, std::size_t k) {
   if (!rows_[row].started) start(row);
   Row& r = rows_[row];
   const auto order = [this](const Pending& a, const Pending& b) { return later(a, b); };
   const std::vector<TaskInfo>& tasks = *tasks_;
-  while (r.listed.size() <= k && !r.queue.empty()) {
+  while (r.listed.size() <= k) {
+    feed(row);
+    if (r.queue.empty()) break;
     const Pending top = heap4::pop(r.queue, order);
     if (top.exact) {
       r.listed.emplace_back(top.task, top.key);

@@ -31,7 +31,7 @@ void NeighbourTable::build(const std::vector<TaskInfo>& tasks, std::size_t keep,
   entries_.resize(n * keep_);
   ready_.assign(n, 0);
   grid_ = grid;
-  if (grid_ && keep_ > 0) make_grid(tasks);
+  if (grid_ && keep_ > 0) grid_tasks_.build(tasks);
 }
 
 const Neighbour* NeighbourTable::row(std::size_t i, const std::vector<TaskInfo>& tasks) {
@@ -50,74 +50,19 @@ void NeighbourTable::search_pairwise(std::size_t i, const std::vector<TaskInfo>&
     if (j != i) scratch_.emplace_back(static_cast<std::int32_t>(j), distance(tasks[i].position, tasks[j].position));
 }
 
-std::pair<int, int> NeighbourTable::bucket_of(const Vec2& p) const {
-  return {std::clamp(static_cast<int>((p.x() - x0_) / side_), 0, gx_ - 1),
-          std::clamp(static_cast<int>((p.y() - y0_) / side_), 0, gy_ - 1)};
-}
-
-void NeighbourTable::make_grid(const std::vector<TaskInfo>& tasks) {
-  const std::size_t n = tasks.size();
-  double x1 = tasks[0].position.x(), y1 = tasks[0].position.y();
-  x0_ = x1, y0_ = y1;
-  for (const TaskInfo& t : tasks) {
-    x0_ = std::min(x0_, t.position.x()), x1 = std::max(x1, t.position.x());
-    y0_ = std::min(y0_, t.position.y()), y1 = std::max(y1, t.position.y());
-  }
-  // Square buckets, about two tasks each. A side of at least the box's longer side / n keeps
-  // the grid to O(n) buckets when the box is thin (tasks on a line), and a point still gets
-  // a positive side.
-  const double nd = static_cast<double>(n);
-  side_ = std::max({std::sqrt(2.0 * (x1 - x0_) * (y1 - y0_) / nd), (x1 - x0_) / nd, (y1 - y0_) / nd, 1e-9});
-  gx_ = static_cast<int>(std::floor((x1 - x0_) / side_)) + 1;
-  gy_ = static_cast<int>(std::floor((y1 - y0_) / side_)) + 1;
-  // Counting sort of the task indices by bucket.
-  const std::size_t buckets = static_cast<std::size_t>(gx_) * static_cast<std::size_t>(gy_);
-  const auto index = [this](const Vec2& p) {
-    const auto [bx, by] = bucket_of(p);
-    return static_cast<std::size_t>(by) * static_cast<std::size_t>(gx_) + static_cast<std::size_t>(bx);
-  };
-  bucket_start_.assign(buckets + 1, 0);
-  for (const TaskInfo& t : tasks) ++bucket_start_[index(t.position) + 1];
-  for (std::size_t b = 0; b < buckets; ++b) bucket_start_[b + 1] += bucket_start_[b];
-  bucket_tasks_.resize(n);
-  std::vector<std::int32_t> fill(bucket_start_.begin(), bucket_start_.end() - 1);
-  for (std::size_t j = 0; j < n; ++j)
-    bucket_tasks_[static_cast<std::size_t>(fill[index(tasks[j].position)]++)] = static_cast<std::int32_t>(j);
-}
-
 void NeighbourTable::search_grid(std::size_t i, const std::vector<TaskInfo>& tasks) {
   const Vec2& p = tasks[i].position;
-  const auto [cx, cy] = bucket_of(p);
-  // Visits the buckets bx0..bx1 of row by that lie on the grid.
-  const auto visit = [&](int bx0, int bx1, int by) {
-    if (by < 0 || by >= gy_) return;
-    for (int bx = std::max(bx0, 0); bx <= std::min(bx1, gx_ - 1); ++bx) {
-      const std::size_t b = static_cast<std::size_t>(by) * static_cast<std::size_t>(gx_) + static_cast<std::size_t>(bx);
-      for (std::int32_t k = bucket_start_[b]; k < bucket_start_[b + 1]; ++k) {
-        const auto j = static_cast<std::size_t>(bucket_tasks_[static_cast<std::size_t>(k)]);
-        if (j != i) scratch_.emplace_back(static_cast<std::int32_t>(j), distance(p, tasks[j].position));
-      }
-    }
+  TaskGrid::Rings rings = grid_tasks_.rings_from(p);
+  const auto visit = [&](std::int32_t j) {
+    if (static_cast<std::size_t>(j) != i)
+      scratch_.emplace_back(j, distance(p, tasks[static_cast<std::size_t>(j)].position));
   };
-  for (int r = 0;; ++r) {
-    if (r == 0) {
-      visit(cx, cx, cy);
-    } else {  // the ring's top and bottom rows, then its two sides between them
-      visit(cx - r, cx + r, cy - r);
-      visit(cx - r, cx + r, cy + r);
-      const int by0 = std::max(cy - r + 1, 0), by1 = std::min(cy + r - 1, gy_ - 1);
-      for (int by = by0; by <= by1; ++by) visit(cx - r, cx - r, by), visit(cx + r, cx + r, by);
-    }
-    if (cx - r <= 0 && cy - r <= 0 && cx + r >= gx_ - 1 && cy + r >= gy_ - 1) return;  // every bucket seen
+  while (rings.next(visit)) {
     if (scratch_.size() < keep_) continue;
-    const double reach = std::min({cx - r > 0 ? p.x() - (x0_ + (cx - r) * side_) : HUGE_VAL,
-                                   cx + r < gx_ - 1 ? x0_ + (cx + r + 1) * side_ - p.x() : HUGE_VAL,
-                                   cy - r > 0 ? p.y() - (y0_ + (cy - r) * side_) : HUGE_VAL,
-                                   cy + r < gy_ - 1 ? y0_ + (cy + r + 1) * side_ - p.y() : HUGE_VAL});
     kth_.resize(scratch_.size());
     std::transform(scratch_.begin(), scratch_.end(), kth_.begin(), [](const Neighbour& e) { return e.second; });
     std::nth_element(kth_.begin(), kth_.begin() + static_cast<std::ptrdiff_t>(keep_ - 1), kth_.end());
-    if (kth_[keep_ - 1] < reach * (1.0 - 1e-9) - 1e-9) return;
+    if (kth_[keep_ - 1] < rings.reach() * (1.0 - 1e-9) - 1e-9) return;
   }
 }
 

@@ -77,6 +77,19 @@ void check_children(const test::Instance& in, const CandidateTree& tree, const s
   EXPECT_GT(checked, 0u);
 }
 
+// The coupled tree of `in` to `depth`, priced on the exact grid test costs.
+CandidateTree coupled_tree(const test::Instance& in, const std::vector<int>& widths, int depth,
+                           std::int32_t keep_first) {
+  test::GridTestCost model(in.map);
+  SegmentCache cache(model);
+  cache.begin_round(in.agent);
+  CostNeighbours order;
+  order.reset(in.announcement.tasks, in.agent.position, cache);
+  CandidateTree tree;
+  tree.build_by_cost(in.announcement.tasks, in.agent.position, widths, depth, order, keep_first);
+  return tree;
+}
+
 // Random grids with obstacles and a walled pocket (unreachable tasks): every node of the
 // coupled tree, against the brute-force oracle, with and without a kept target.
 TEST(CoupledTree, ChildrenAreTheTrueNearestOnRandomInstances) {
@@ -86,13 +99,7 @@ TEST(CoupledTree, ChildrenAreTheTrueNearestOnRandomInstances) {
     std::vector<int> widths;
     for (int d = 0; d < 4; ++d) widths.push_back(1 + int(rng.below(4)));
     const std::int32_t keep_first = seed % 2 == 0 ? std::int32_t(rng.below(24)) : -1;
-    test::GridTestCost model(in.map);
-    SegmentCache cache(model);
-    cache.begin_round(in.agent);
-    CostNeighbours order;
-    order.reset(in.announcement.tasks, in.agent.position, cache);
-    CandidateTree tree;
-    tree.build_by_cost(in.announcement.tasks, in.agent.position, widths, 4, order, keep_first);
+    const CandidateTree tree = coupled_tree(in, widths, 4, keep_first);
     SCOPED_TRACE("seed " + std::to_string(seed));
     check_children(in, tree, widths, keep_first, true);
     for (const TreeNode& n : tree.nodes()) {  // pocket tasks are unreachable: never children
@@ -100,6 +107,18 @@ TEST(CoupledTree, ChildrenAreTheTrueNearestOnRandomInstances) {
         EXPECT_GE(n.task, 2);
       }
     }
+  }
+}
+
+// Above 256 tasks a row's queue is fed ring by ring from a grid of the tasks instead of
+// holding every task: the children are still the true nearest, ties and order included.
+TEST(CoupledTree, ChildrenAreTheTrueNearestWithManyTasks) {
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    test::Instance in = test::random_instance(seed, 70, 25, 300 + int(seed) * 20, 3);
+    const std::vector<int> widths = {4, 3, 2};
+    const std::int32_t keep_first = seed == 2 ? 17 : -1;
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    check_children(in, coupled_tree(in, widths, 3, keep_first), widths, keep_first, true);
   }
 }
 

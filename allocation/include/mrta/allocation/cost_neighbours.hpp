@@ -4,10 +4,12 @@
 // yet priced is ranked by its Euclidean distance, a lower bound on its path cost; it is priced
 // (from the segment cache, or by one planner call) only when it reaches the front.
 #include "mrta/allocation/segment_cache.hpp"
+#include "mrta/allocation/task_grid.hpp"
 #include "mrta/core/geometry.hpp"
 #include "mrta/core/task.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -38,15 +40,26 @@ class CostNeighbours {
     bool started = false;
     std::vector<Neighbour> listed;  ///< emitted, in exact order
     std::vector<Pending> queue;     ///< min-heap on (key, task id)
+    /// Above kQueueAllUpTo tasks: the grid search that feeds the queue ring by ring, so that a
+    /// row holds the tasks near it rather than every task.
+    std::optional<TaskGrid::Rings> rings;
   };
 
+  /// Tasks up to which a row's queue starts with every other task.
+  static constexpr std::size_t kQueueAllUpTo = 256;
+
   void start(std::size_t row);
+  /// Queues the next rings of a grid-fed row until its front is nearer than every task not
+  /// yet queued, so that the front is the same as if every task were queued.
+  void feed(std::size_t row);
   bool later(const Pending& a, const Pending& b) const;
 
   const std::vector<TaskInfo>* tasks_ = nullptr;
   SegmentCache* cache_ = nullptr;
   Vec2 root_ = Vec2::Zero();
   std::vector<Row> rows_;
+  bool grid_ = false;
+  TaskGrid grid_tasks_;
 };
 
 }  // namespace mrta::allocation

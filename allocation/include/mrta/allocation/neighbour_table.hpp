@@ -1,6 +1,7 @@
 #pragma once
 // Each announced task's nearest other tasks by Euclidean distance, the lists the candidate
 // tree expands from (paper, "Candidate Tree Generation").
+#include "mrta/allocation/task_grid.hpp"
 #include "mrta/core/geometry.hpp"
 #include "mrta/core/task.hpp"
 
@@ -40,10 +41,8 @@ class NeighbourTable {
   std::size_t kept() const { return keep_; }
 
  private:
-  void make_grid(const std::vector<TaskInfo>& tasks);
   void search_pairwise(std::size_t i, const std::vector<TaskInfo>& tasks);
   void search_grid(std::size_t i, const std::vector<TaskInfo>& tasks);
-  std::pair<int, int> bucket_of(const Vec2& p) const;
 
   std::size_t keep_ = 0;
   bool grid_ = false;
@@ -51,10 +50,7 @@ class NeighbourTable {
   std::vector<std::uint8_t> ready_;
   std::vector<Neighbour> scratch_;
   std::vector<double> kth_;
-  // The grid: square buckets of side `side_` from (x0_, y0_), gx_ by gy_, tasks by bucket.
-  double x0_ = 0, y0_ = 0, side_ = 1;
-  int gx_ = 1, gy_ = 1;
-  std::vector<std::int32_t> bucket_start_, bucket_tasks_;
+  TaskGrid grid_tasks_;
 };
 
 }  // namespace mrta::allocation

@@ -1,0 +1,73 @@
+#pragma once
+// A bucket grid over one round's announced tasks, searched in rings outwards from a point:
+// the tasks nearest a point by Euclidean distance without comparing it with every task.
+#include "mrta/core/geometry.hpp"
+#include "mrta/core/task.hpp"
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace mrta::allocation {
+
+/// The tasks' bounding box cut into square buckets of about two tasks each (O(tasks) buckets
+/// even when the tasks lie on a line).
+class TaskGrid {
+ public:
+  /// Buckets `tasks` (their indices); `tasks` may be empty.
+  void build(const std::vector<TaskInfo>& tasks);
+
+  /// A search from one point: ring 0 is the point's bucket, ring r the buckets at Chebyshev
+  /// distance r from it. After each ring, every task not yet visited lies at least reach()
+  /// from the point.
+  class Rings {
+   public:
+    /// Visits (calls `visit(task index)` for) every task of the next ring that lies on the
+    /// grid; false when every bucket had been visited already.
+    template <class Visit>
+    bool next(Visit&& visit);
+    /// A lower bound on the distance from the point to every task not yet visited (the
+    /// point's distance to the nearest side of the searched square with buckets beyond it);
+    /// infinity once every bucket is visited.
+    double reach() const;
+    /// True once every bucket is visited.
+    bool done() const { return done_; }
+
+   private:
+    friend class TaskGrid;
+    void visit_row(int bx0, int bx1, int by, std::vector<std::int32_t>& out) const;
+
+    const TaskGrid* grid_ = nullptr;
+    Vec2 p_ = Vec2::Zero();
+    int cx_ = 0, cy_ = 0;
+    int r_ = -1;  ///< last ring visited
+    bool done_ = false;
+  };
+
+  /// A ring search from `p` (the grid must outlive it).
+  Rings rings_from(const Vec2& p) const;
+
+ private:
+  std::pair<int, int> bucket_of(const Vec2& p) const;
+  void ring_tasks(const Rings& at, int r, std::vector<std::int32_t>& out) const;
+
+  double x0_ = 0, y0_ = 0, side_ = 1;
+  int gx_ = 1, gy_ = 1;
+  std::vector<std::int32_t> bucket_start_, bucket_tasks_;
+  mutable std::vector<std::int32_t> ring_;
+};
+
+template <class Visit>
+bool TaskGrid::Rings::next(Visit&& visit) {
+  if (done_) return false;
+  ++r_;
+  std::vector<std::int32_t>& ring = grid_->ring_;
+  ring.clear();
+  grid_->ring_tasks(*this, r_, ring);
+  for (const std::int32_t j : ring) visit(j);
+  const TaskGrid& g = *grid_;
+  done_ = cx_ - r_ <= 0 && cy_ - r_ <= 0 && cx_ + r_ >= g.gx_ - 1 && cy_ + r_ >= g.gy_ - 1;
+  return true;
+}
+
+}  // namespace mrta::allocation
