@@ -54,32 +54,6 @@ TaskGrid::Rings TaskGrid::rings_from(const Vec2& p) const {
   return r;
 }
 
-void TaskGrid::Rings::visit_row(int bx0, int bx1, int by, std::vector<std::int32_t>& out) const {
-  const TaskGrid& g = *grid_;
-  if (by < 0 || by >= g.gy_) return;
-  for (int bx = std::max(bx0, 0); bx <= std::min(bx1, g.gx_ - 1); ++bx) {
-    const std::size_t b = static_cast<std::size_t>(by) * static_cast<std::size_t>(g.gx_) + static_cast<std::size_t>(bx);
-    for (std::int32_t k = g.bucket_start_[b]; k < g.bucket_start_[b + 1]; ++k)
-      out.push_back(g.bucket_tasks_[static_cast<std::size_t>(k)]);
-  }
-}
-
-void TaskGrid::ring_tasks(const Rings& at, int r, std::vector<std::int32_t>& out) const {
-  const int cx = at.cx_, cy = at.cy_;
-  if (r == 0) {
-    at.visit_row(cx, cx, cy, out);
-    return;
-  }
-  // The ring's top and bottom rows, then its two sides between them.
-  at.visit_row(cx - r, cx + r, cy - r, out);
-  at.visit_row(cx - r, cx + r, cy + r, out);
-  const int by0 = std::max(cy - r + 1, 0), by1 = std::min(cy + r - 1, gy_ - 1);
-  for (int by = by0; by <= by1; ++by) {
-    at.visit_row(cx - r, cx - r, by, out);
-    at.visit_row(cx + r, cx + r, by, out);
-  }
-}
-
 double TaskGrid::Rings::reach() const {
   if (done_) return std::numeric_limits<double>::infinity();
   if (r_ < 0) return 0.0;

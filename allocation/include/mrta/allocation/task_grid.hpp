@@ -4,6 +4,8 @@
 #include "mrta/core/geometry.hpp"
 #include "mrta/core/task.hpp"
 
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -35,7 +37,6 @@ class TaskGrid {
 
    private:
     friend class TaskGrid;
-    void visit_row(int bx0, int bx1, int by, std::vector<std::int32_t>& out) const;
 
     const TaskGrid* grid_ = nullptr;
     Vec2 p_ = Vec2::Zero();
@@ -49,24 +50,41 @@ class TaskGrid {
 
  private:
   std::pair<int, int> bucket_of(const Vec2& p) const;
-  void ring_tasks(const Rings& at, int r, std::vector<std::int32_t>& out) const;
+  /// Visits the tasks of buckets bx0..bx1 of row `by` that lie on the grid.
+  template <class Visit>
+  void visit_row(int bx0, int bx1, int by, Visit& visit) const;
 
   double x0_ = 0, y0_ = 0, side_ = 1;
   int gx_ = 1, gy_ = 1;
   std::vector<std::int32_t> bucket_start_, bucket_tasks_;
-  mutable std::vector<std::int32_t> ring_;
 };
+
+template <class Visit>
+void TaskGrid::visit_row(int bx0, int bx1, int by, Visit& visit) const {
+  if (by < 0 || by >= gy_) return;
+  for (int bx = std::max(bx0, 0); bx <= std::min(bx1, gx_ - 1); ++bx) {
+    const std::size_t b = static_cast<std::size_t>(by) * static_cast<std::size_t>(gx_) + static_cast<std::size_t>(bx);
+    for (std::int32_t k = bucket_start_[b]; k < bucket_start_[b + 1]; ++k)
+      visit(bucket_tasks_[static_cast<std::size_t>(k)]);
+  }
+}
 
 template <class Visit>
 bool TaskGrid::Rings::next(Visit&& visit) {
   if (done_) return false;
-  ++r_;
-  std::vector<std::int32_t>& ring = grid_->ring_;
-  ring.clear();
-  grid_->ring_tasks(*this, r_, ring);
-  for (const std::int32_t j : ring) visit(j);
   const TaskGrid& g = *grid_;
-  done_ = cx_ - r_ <= 0 && cy_ - r_ <= 0 && cx_ + r_ >= g.gx_ - 1 && cy_ + r_ >= g.gy_ - 1;
+  const int r = ++r_;
+  if (r == 0) {
+    g.visit_row(cx_, cx_, cy_, visit);
+  } else {  // the ring's top and bottom rows, then its two sides between them
+    g.visit_row(cx_ - r, cx_ + r, cy_ - r, visit);
+    g.visit_row(cx_ - r, cx_ + r, cy_ + r, visit);
+    for (int by = std::max(cy_ - r + 1, 0); by <= std::min(cy_ + r - 1, g.gy_ - 1); ++by) {
+      g.visit_row(cx_ - r, cx_ - r, by, visit);
+      g.visit_row(cx_ + r, cx_ + r, by, visit);
+    }
+  }
+  done_ = cx_ - r <= 0 && cy_ - r <= 0 && cx_ + r >= g.gx_ - 1 && cy_ + r >= g.gy_ - 1;
   return true;
 }
 
