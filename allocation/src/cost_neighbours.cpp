@@ -16,7 +16,7 @@ void CostNeighbours::reset(const std::vector<TaskInfo>& tasks, const Vec2& root,
   root_ = root;
   rows_.resize(tasks.size() + 1);
   for (Row& r : rows_) r.started = false;
-  grid_ = tasks.size() > kQueueAllUpTo;
+  grid_ = tasks.size() > kGridSearchAbove;
   if (grid_) grid_tasks_.build(tasks);
 }
 

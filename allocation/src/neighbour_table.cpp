@@ -1,13 +1,9 @@
 // The nearest-task lists of the candidate tree. Both searches give the same list: the `keep`
 // smallest of (distance, task id) over every other task, each distance computed as
-// distance(task, other), so the grid search only decides which tasks to look at.
-//
-// The grid: the tasks' bounding box cut into square buckets holding about two tasks each.
-// From a task's bucket, rings of buckets at Chebyshev distance 0, 1, 2, ... are searched;
-// after ring r, every unseen task lies outside the square of buckets searched, at least
-// `reach` away (the task's distance to the nearest side of that square with buckets beyond
-// it). The search stops when `keep` tasks are seen and the keep-th smallest distance is
-// below `reach` by a margin that covers rounding, or when the rings cover the grid.
+// distance(task, other), so the grid search only decides which tasks to look at: it takes
+// rings of buckets outwards (task_grid.hpp) until `keep` tasks are seen and the keep-th
+// smallest distance is below the rings' reach by a margin that covers rounding, or until the
+// rings cover the grid.
 #include "mrta/allocation/neighbour_table.hpp"
 
 #include <algorithm>

@@ -1,3 +1,7 @@
+// After ring r every task not yet visited lies in a bucket outside the square of buckets
+// searched, so at least the point's distance to the nearest side of that square beyond which
+// buckets exist (reach()); bucketing a task by (x - x0) / side may round it into a
+// neighbouring bucket, which the callers' margin covers.
 #include "mrta/allocation/task_grid.hpp"
 
 #include <algorithm>

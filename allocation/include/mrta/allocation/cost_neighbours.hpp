@@ -40,13 +40,10 @@ class CostNeighbours {
     bool started = false;
     std::vector<Neighbour> listed;  ///< emitted, in exact order
     std::vector<Pending> queue;     ///< min-heap on (key, task id)
-    /// Above kQueueAllUpTo tasks: the grid search that feeds the queue ring by ring, so that a
+    /// Above kGridSearchAbove tasks: the grid search that feeds the queue ring by ring, so that a
     /// row holds the tasks near it rather than every task.
     std::optional<TaskGrid::Rings> rings;
   };
-
-  /// Tasks up to which a row's queue starts with every other task.
-  static constexpr std::size_t kQueueAllUpTo = 256;
 
   void start(std::size_t row);
   /// Queues the next rings of a grid-fed row until its front is nearer than every task not

@@ -24,13 +24,12 @@ void sort_nearest_prefix(std::vector<Neighbour>& list, std::size_t keep, const s
 /// a round, so a round costs time for the tasks the tree expands, not for all of them.
 class NeighbourTable {
  public:
-  /// Tasks up to which a list compares the task with every other; above it, it searches a
-  /// bucket grid made once per build.
-  static constexpr std::size_t kPairwiseUpTo = 256;
-
-  /// Starts a table over `tasks` keeping the `keep` nearest neighbours of each task; the
-  /// pairwise or the grid search by the task count (kPairwiseUpTo).
-  void build(const std::vector<TaskInfo>& tasks, std::size_t keep) { build(tasks, keep, tasks.size() > kPairwiseUpTo); }
+  /// Starts a table over `tasks` keeping the `keep` nearest neighbours of each task; a list
+  /// compares its task with every other, or above kGridSearchAbove tasks searches a grid
+  /// made once per build.
+  void build(const std::vector<TaskInfo>& tasks, std::size_t keep) {
+    build(tasks, keep, tasks.size() > kGridSearchAbove);
+  }
   /// The same, with the search chosen: both give the same lists (the grid looks at fewer tasks).
   void build(const std::vector<TaskInfo>& tasks, std::size_t keep, bool grid);
 

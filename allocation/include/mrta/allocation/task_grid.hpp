@@ -12,6 +12,11 @@
 
 namespace mrta::allocation {
 
+/// Announced tasks above which the nearest-task searches (the Euclidean lists and the coupled
+/// tree's queues) use a TaskGrid instead of looking at every task; below it the plain scan is
+/// as fast.
+inline constexpr std::size_t kGridSearchAbove = 256;
+
 /// The tasks' bounding box cut into square buckets of about two tasks each (O(tasks) buckets
 /// even when the tasks lie on a line).
 class TaskGrid {
